@@ -1,0 +1,221 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Application
+    materialCurves
+
+Group
+    grpFormFlowUtilities
+
+Description
+    Check a material card before a run: evaluate every model family of
+    constant/materialProperties outside any CFD loop and write the curves a
+    user compares with data sheets, as CSV tables in
+    postProcessing/materialCurves/, then plot them (PNG) with
+    scripts/plotMaterialCurves.
+
+    - density.csv, moltenForm.csv:       rho(p, T), psi; Tait's molten form
+    - viscosity.csv, zeroShearViscosity.csv: eta(T, shear rate, p)
+    - crystallisation*.csv:              K(T), X(t) isothermal and cooling
+    - thermal.csv:                       Cp(T), kappa(T)
+    - fibreShear.csv, closureStates.csv: A(t) in simple shear, closures
+    - solidState.csv:                    uniaxial stretch response
+    - hyperelastic.csv:                  uniaxial/equibiaxial/planar stress
+
+    The sampling of each family is set in the optional
+    system/materialCurvesDict, one sub-dictionary per family (see the
+    README of each library); every entry has a default.
+
+Usage
+    \b materialCurves [OPTION]
+
+    Options:
+      - \par -dict \<file\>
+        Alternative materialCurvesDict
+
+      - \par -noPlot
+        Write the CSV tables only
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "IOdictionary.H"
+#include "OSspecific.H"
+#include "polymerMaterial.H"
+#include "materialCurves.H"
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Write CSV tables and plots of every model of the material card"
+        " constant/materialProperties"
+    );
+    argList::noParallel();
+    argList::addOption("dict", "file", "Alternative materialCurvesDict");
+    argList::addBoolOption("noPlot", "Write the CSV tables only");
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    const word dictName("materialCurvesDict");
+    #include "setSystemRunTimeDictionaryIO.H"
+
+    IOobject curvesIO(dictIO);
+    curvesIO.readOpt() = IOobject::READ_IF_PRESENT;
+    const IOdictionary curvesDict(curvesIO);
+
+    const polymerMaterial material(runTime);
+
+    const fileName outputDir
+    (
+        runTime.globalPath()/"postProcessing"/"materialCurves"
+    );
+    mkDir(outputDir);
+
+    Info<< nl << "Material card " << material.objectPath() << nl
+        << "Writing curves to " << outputDir << nl << endl;
+
+    label nFamilies = 0;
+
+    if (material.has("equationOfState"))
+    {
+        materialCurves::writeEquationOfState
+        (
+            material.eos(),
+            curvesDict.subOrEmptyDict("equationOfState"),
+            outputDir
+        );
+        ++nFamilies;
+    }
+
+    if (material.has("viscosity"))
+    {
+        materialCurves::writeViscosity
+        (
+            material.viscosity(),
+            curvesDict.subOrEmptyDict("viscosity"),
+            outputDir
+        );
+        ++nFamilies;
+    }
+
+    if (material.has("crystallisation"))
+    {
+        materialCurves::writeCrystallisation
+        (
+            material.crystallisation(),
+            curvesDict.subOrEmptyDict("crystallisation"),
+            outputDir
+        );
+        ++nFamilies;
+    }
+
+    if (material.has("thermal"))
+    {
+        materialCurves::writeThermal
+        (
+            material.thermal(),
+            curvesDict.subOrEmptyDict("thermal"),
+            outputDir
+        );
+        ++nFamilies;
+    }
+
+    if (material.has("fibreOrientation"))
+    {
+        materialCurves::writeFibreOrientation
+        (
+            material.fibreOrientation(),
+            curvesDict.subOrEmptyDict("fibreOrientation"),
+            outputDir
+        );
+        ++nFamilies;
+    }
+
+    if (material.has("solidState"))
+    {
+        materialCurves::writeSolidState
+        (
+            material.solidState(),
+            curvesDict.subOrEmptyDict("solidState"),
+            outputDir
+        );
+        ++nFamilies;
+    }
+
+    if (material.has("hyperelastic"))
+    {
+        materialCurves::writeHyperelastic
+        (
+            material.hyperelastic(),
+            curvesDict.subOrEmptyDict("hyperelastic"),
+            outputDir
+        );
+        ++nFamilies;
+    }
+
+    if (!nFamilies)
+    {
+        FatalIOErrorInFunction(material)
+            << "No model family found in " << material.objectPath() << nl
+            << "    Expected one or more of: equationOfState viscosity"
+            << " crystallisation thermal fibreOrientation solidState"
+            << " hyperelastic" << nl
+            << exit(FatalIOError);
+    }
+
+    Info<< nl << "Wrote the curves of " << nFamilies << " model families"
+        << endl;
+
+    if (!args.found("noPlot"))
+    {
+        const fileName plotter
+        (
+            getEnv("FORMFLOW_DIR")/"scripts"/"plotMaterialCurves"
+        );
+        if (isFile(plotter))
+        {
+            const string command
+            (
+                "python3 '" + plotter + "' '" + outputDir + "'"
+            );
+            Info<< "Plotting: " << command.c_str() << endl;
+            if (Foam::system(command) != 0)
+            {
+                WarningInFunction
+                    << "Plotting failed; the CSV tables are written" << endl;
+            }
+        }
+        else
+        {
+            WarningInFunction
+                << "No plotter at " << plotter
+                << " (source etc/bashrc); CSV tables only" << endl;
+        }
+    }
+
+    Info<< nl << "End" << nl << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,111 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Namespace
+    Foam::formFlow
+
+Description
+    Readers for model coefficients.  Every coefficient a model reads is
+    echoed to the log, with "(default)" when it was not in the dictionary,
+    so that a run's log documents the material card it actually used.
+    Out-of-range values stop with a FatalIOError that names the dictionary
+    (file, sub-dictionary path and line) and the entry.
+
+SourceFiles
+    coefficients.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef formFlowCoefficients_H
+#define formFlowCoefficients_H
+
+#include "dictionary.H"
+#include "scalarList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace formFlow
+{
+
+//- The coefficients of model modelType: the optional sub-dictionary
+//  <modelType>Coeffs, else dict itself
+const dictionary& modelCoeffs(const dictionary& dict, const word& modelType);
+
+//- Read a required scalar and echo it
+scalar readCoeff(const dictionary& dict, const word& key);
+
+//- Read an optional scalar and echo it
+scalar readCoeff(const dictionary& dict, const word& key, const scalar deflt);
+
+//- Read a required scalar that must be strictly positive
+scalar readPositiveCoeff(const dictionary& dict, const word& key);
+
+//- Read an optional scalar that must be strictly positive
+scalar readPositiveCoeff
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt
+);
+
+//- Read a required scalar that must be non-negative
+scalar readNonNegativeCoeff(const dictionary& dict, const word& key);
+
+//- Read an optional scalar that must be non-negative
+scalar readNonNegativeCoeff
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt
+);
+
+//- Read a required scalar bounded to [minValue, maxValue]
+scalar readBoundedCoeff
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar minValue,
+    const scalar maxValue
+);
+
+//- Read an optional scalar bounded to [minValue, maxValue]
+scalar readBoundedCoeff
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar minValue,
+    const scalar maxValue,
+    const scalar deflt
+);
+
+//- Stop with a FatalIOError naming dict and key
+void badCoeff
+(
+    const dictionary& dict,
+    const word& key,
+    const string& reason
+);
+
+
+} // End namespace formFlow
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

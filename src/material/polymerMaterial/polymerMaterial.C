@@ -1,0 +1,166 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "polymerMaterial.H"
+#include "Time.H"
+#include "equationOfState.H"
+#include "viscosityLaw.H"
+#include "crystallisationModel.H"
+#include "thermalProperties.H"
+#include "fibreOrientationModel.H"
+#include "solidStateModel.H"
+#include "hyperelasticLaw.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(polymerMaterial, 0);
+}
+
+const Foam::word Foam::polymerMaterial::dictName("materialProperties");
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+const Foam::dictionary& Foam::polymerMaterial::familyDict
+(
+    const word& family
+) const
+{
+    if (!has(family))
+    {
+        FatalIOErrorInFunction(*this)
+            << "Entry '" << family << "' not found in " << objectPath()
+            << nl << "    The application needs the " << family
+            << " sub-dictionary of the material card." << nl
+            << "    Families present: " << toc() << nl
+            << exit(FatalIOError);
+    }
+
+    Info<< nl << "Material " << family << ':' << endl;
+    return subDict(family);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::polymerMaterial::polymerMaterial(const objectRegistry& obr)
+:
+    IOdictionary
+    (
+        IOobject
+        (
+            dictName,
+            obr.time().constant(),
+            obr,
+            IOobject::MUST_READ_IF_MODIFIED,
+            IOobject::NO_WRITE
+        )
+    )
+{}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::polymerMaterial::~polymerMaterial()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::polymerMaterial::has(const word& family) const
+{
+    return isDict(family);
+}
+
+
+const Foam::equationOfState& Foam::polymerMaterial::eos() const
+{
+    if (!eos_.valid())
+    {
+        eos_ = equationOfState::New(familyDict("equationOfState"));
+    }
+    return *eos_;
+}
+
+
+const Foam::viscosityLaw& Foam::polymerMaterial::viscosity() const
+{
+    if (!viscosity_.valid())
+    {
+        viscosity_ = viscosityLaw::New(familyDict("viscosity"));
+    }
+    return *viscosity_;
+}
+
+
+const Foam::crystallisationModel&
+Foam::polymerMaterial::crystallisation() const
+{
+    if (!crystallisation_.valid())
+    {
+        crystallisation_ =
+            crystallisationModel::New(familyDict("crystallisation"));
+    }
+    return *crystallisation_;
+}
+
+
+const Foam::thermalProperties& Foam::polymerMaterial::thermal() const
+{
+    if (!thermal_.valid())
+    {
+        thermal_.reset(new thermalProperties(familyDict("thermal")));
+    }
+    return *thermal_;
+}
+
+
+const Foam::fibreOrientationModel&
+Foam::polymerMaterial::fibreOrientation() const
+{
+    if (!fibreOrientation_.valid())
+    {
+        fibreOrientation_ =
+            fibreOrientationModel::New(familyDict("fibreOrientation"));
+    }
+    return *fibreOrientation_;
+}
+
+
+const Foam::solidStateModel& Foam::polymerMaterial::solidState() const
+{
+    if (!solidState_.valid())
+    {
+        solidState_ = solidStateModel::New(familyDict("solidState"));
+    }
+    return *solidState_;
+}
+
+
+const Foam::hyperelasticLaw& Foam::polymerMaterial::hyperelastic() const
+{
+    if (!hyperelastic_.valid())
+    {
+        hyperelastic_ = hyperelasticLaw::New(familyDict("hyperelastic"));
+    }
+    return *hyperelastic_;
+}
+
+
+// ************************************************************************* //

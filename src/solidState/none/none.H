@@ -1,0 +1,92 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::solidStateModels::none
+
+Description
+    No solid state: zero stress.  For a purely molten description, in
+    which the blend X sigma_solid + (1 - X) sigma_molten reduces to the
+    molten stress scaled by (1 - X); select it with X = 0 throughout (no
+    crystallisation) for a purely viscous melt.
+
+    \verbatim
+    solidState
+    {
+        model       none;
+    }
+    \endverbatim
+
+SourceFiles
+    none.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef solidStateModels_none_H
+#define solidStateModels_none_H
+
+#include "solidStateModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace solidStateModels
+{
+
+/*---------------------------------------------------------------------------*\
+                            Class none Declaration
+\*---------------------------------------------------------------------------*/
+
+class none
+:
+    public solidStateModel
+{
+public:
+
+    //- Runtime type information
+    TypeName("none");
+
+
+    // Constructors
+
+        //- Construct from the solidState dictionary
+        explicit none(const dictionary& dict);
+
+
+    //- Destructor
+    virtual ~none() = default;
+
+
+    // Member Functions
+
+        //- Second Piola-Kirchhoff stress [Pa]: zero
+        virtual symmTensor S(const symmTensor& E) const;
+
+        //- Largest P-wave modulus [Pa]: zero
+        virtual scalar maxWaveModulus() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace solidStateModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,154 @@
+"""Shared fixtures of the formFlowFoam test suite.
+
+Tests run OpenFOAM applications of this project in throw-away cases under
+pytest's tmp_path, never in the source tree.  The OpenFOAM environment comes
+from etc/bashrc, sourced once per session.
+
+Tiers: the default tier runs in ./Alltest; tests marked ``slow`` run only
+with ``--full`` (./Alltest --full).
+"""
+
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+REPO = pathlib.Path(__file__).resolve().parents[1]
+
+FOAM_HEADER = """FoamFile
+{{
+    version     2.0;
+    format      ascii;
+    class       dictionary;
+    object      {name};
+}}
+"""
+
+CONTROL_DICT = """application     materialCurves;
+startFrom       startTime;
+startTime       0;
+stopAt          endTime;
+endTime         1;
+deltaT          1;
+writeControl    timeStep;
+writeInterval   1;
+"""
+
+
+def pytest_addoption(parser):
+    parser.addoption(
+        "--full", action="store_true", default=False,
+        help="also run the slow tier (long verification and studies)")
+
+
+def pytest_configure(config):
+    config.addinivalue_line(
+        "markers", "slow: slow tier, run with --full (./Alltest --full)")
+
+
+def pytest_collection_modifyitems(config, items):
+    if config.getoption("--full"):
+        return
+    skip = pytest.mark.skip(reason="slow tier: run with --full")
+    for item in items:
+        if "slow" in item.keywords:
+            item.add_marker(skip)
+
+
+@pytest.fixture(scope="session")
+def foam_env():
+    """The environment of etc/bashrc, as a dict."""
+    out = subprocess.run(
+        ["bash", "-c", ". '%s/etc/bashrc' >/dev/null 2>&1 && env -0" % REPO],
+        check=True, capture_output=True).stdout
+    env = {}
+    for item in out.split(b"\0"):
+        if b"=" in item:
+            key, _, value = item.partition(b"=")
+            env[key.decode()] = value.decode()
+    return env
+
+
+def write_foam_dict(path, body, name=None):
+    """Write an OpenFOAM dictionary file with its FoamFile header."""
+    path = pathlib.Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(FOAM_HEADER.format(name=name or path.name) + body)
+    return path
+
+
+def run_app(env, args, cwd, log=None, check=True, timeout=1800):
+    """Run an application in cwd; write its output to log.<app>.
+
+    Returns the CompletedProcess, with output (stdout and stderr) as text.
+    """
+    cwd = pathlib.Path(cwd)
+    proc = subprocess.run(
+        args, cwd=cwd, env=env, text=True, timeout=timeout,
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    (cwd / (log or "log." + pathlib.Path(args[0]).name)).write_text(
+        proc.stdout)
+    if check and proc.returncode != 0:
+        raise AssertionError(
+            "%s failed (exit %d) in %s:\n%s"
+            % (" ".join(map(str, args)), proc.returncode, cwd,
+               proc.stdout[-4000:]))
+    return proc
+
+
+def read_csv(path):
+    """A CSV file with a header line as a dict of numpy columns."""
+    path = pathlib.Path(path)
+    with path.open() as f:
+        names = [n.strip() for n in f.readline().lstrip("#").split(",")]
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    return {name: data[:, i] for i, name in enumerate(names)}
+
+
+class MaterialCurvesRun:
+    """The outcome of one materialCurves run."""
+
+    def __init__(self, case, proc):
+        self.case = case
+        self.log = proc.stdout
+        self.returncode = proc.returncode
+        self.outputDir = case / "postProcessing" / "materialCurves"
+
+    def csv(self, name):
+        return read_csv(self.outputDir / (name + ".csv"))
+
+
+@pytest.fixture
+def material_curves(tmp_path, foam_env):
+    """Run materialCurves on a material card.
+
+    material_curves(card, curves=None, expect_fail=False, name="case")
+      card:   body of constant/materialProperties (no FoamFile header)
+      curves: body of system/materialCurvesDict, or None for the defaults
+      expect_fail: the run must exit non-zero (bad-card tests)
+    Returns a MaterialCurvesRun.
+    """
+    def run(card, curves=None, expect_fail=False, name="case", args=()):
+        case = tmp_path / name
+        write_foam_dict(case / "system" / "controlDict", CONTROL_DICT)
+        write_foam_dict(case / "constant" / "materialProperties", card)
+        if curves is not None:
+            write_foam_dict(case / "system" / "materialCurvesDict", curves)
+        proc = run_app(
+            foam_env, ["materialCurves", "-noPlot", *args], case,
+            check=not expect_fail)
+        if expect_fail:
+            assert proc.returncode != 0, (
+                "materialCurves should have failed:\n" + proc.stdout[-3000:])
+        return MaterialCurvesRun(case, proc)
+
+    return run
+
+
+def assert_fatal_io(run, entry, file="materialProperties"):
+    """The run stopped with a FatalIOError naming file and entry."""
+    assert "FOAM FATAL IO ERROR" in run.log, run.log[-3000:]
+    assert file in run.log, run.log[-3000:]
+    assert entry in run.log, run.log[-3000:]
