@@ -115,7 +115,8 @@ Foam::scalar Foam::crystallisationModel::dXdt
         }
     }
 
-    const scalar th = max(theta, SMALL);
+    // theta <= 0 with n < 1: evaluated at SMALL to stay finite
+    const scalar th = theta > 0 ? theta : SMALL;
     const scalar thn = std::pow(th, nAvrami);
 
     return nAvrami*thn/th*rate*std::exp(-thn);
