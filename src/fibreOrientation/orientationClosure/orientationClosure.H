@@ -97,6 +97,19 @@ protected:
             return (tr(D)*symmTensor::I + 2*D)/3;
         }
 
+        //- S(I P) : D for symmetric P, unit of D times P
+        static inline symmTensor symmetrisedIP
+        (
+            const symmTensor& P,
+            const symmTensor& D
+        )
+        {
+            return
+            (
+                (P && D)*symmTensor::I + tr(D)*P + 2*twoSymm(D & P)
+            )/6;
+        }
+
         //- S(P P) : D for symmetric P, unit of D times P squared
         static inline symmTensor symmetrisedPP
         (

@@ -53,8 +53,8 @@ Foam::symmTensor Foam::orientationClosures::linear::contract
 ) const
 {
     return
-        -(3.0/35.0)*symmetrisedII(D)
-      + (6.0/7.0)*symmetrisedPQ(symmTensor::I, A, D);
+        (6.0/7.0)*symmetrisedPQ(symmTensor::I, A, D)
+      - (3.0/35.0)*symmetrisedII(D);
 }
 
 

@@ -26,8 +26,9 @@ Description
     \f]
     i.e. A4_ijkl = -(d_ij d_kl + d_ik d_jl + d_il d_jk)/35
     + (a_ij d_kl + a_ik d_jl + a_il d_jk + a_kl d_ij + a_jl d_ik
-    + a_jk d_il)/7.  It is poor for aligned states (A4_1111 = 29/35 for
-    A = e1e1 instead of 1) and can give non-realisable A in strong flows.
+    + a_jk d_il)/7.  Poor for aligned states (A4_1111 = 27/35 for
+    A = e1e1 instead of 1); it can drive A out of the realisable set in
+    strong flows, which fibreOrientationModel::realise repairs.
 
     \verbatim
     closure     linear;
@@ -52,7 +53,8 @@ namespace Foam
 namespace orientationClosures
 {
 
-/*---------------------------------------------------------------------------*                         Class linear Declaration
+/*---------------------------------------------------------------------------*\
+                           Class linear Declaration
 \*---------------------------------------------------------------------------*/
 
 class linear

@@ -19,10 +19,10 @@ Class
     Foam::orientationClosures::quadratic
 
 Description
-    The quadratic closure A4_ijkl = a_ij a_kl (Doi 1981), so that
-    A4 : D = A (A : D).  Exact for a single fibre direction p (A = p p);
-    too aligned for distributed states (A4_1111 = 1/9 for A = I/3 instead
-    of 1/5).
+    The quadratic closure A4_ijkl = a_ij a_kl (Doi, J. Polym. Sci. Polym.
+    Phys. 19 (1981) 229-243), so that A4 : D = A (A : D).  Exact for a single
+    fibre direction p (A = p p); too aligned for distributed states
+    (A4_1111 = 1/9 for A = I/3 instead of 1/5).
 
     \verbatim
     closure     quadratic;
@@ -47,7 +47,8 @@ namespace Foam
 namespace orientationClosures
 {
 
-/*---------------------------------------------------------------------------*                       Class quadratic Declaration
+/*---------------------------------------------------------------------------*\
+                          Class quadratic Declaration
 \*---------------------------------------------------------------------------*/
 
 class quadratic
