@@ -1,0 +1,226 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Description
+    materialCurves section of the equation of state.
+
+    system/materialCurvesDict, sub-dictionary equationOfState (all
+    optional):
+    \verbatim
+    pressures   (1e5 50e6 100e6 150e6);  // absolute pressures [Pa]
+    Tmin        300;                     // [K]
+    Tmax        600;                     // [K]
+    points      121;                     // temperatures, >= 2
+    \endverbatim
+
+    Writes
+    - density.csv: p,T,rho,psi,bulkModulus for every pressure and
+      temperature;
+    - moltenForm.csv (models with a molten form): T,p,J,pMolten on the melt
+      branch, for p = 0 and every pressure, with J = rho(0, T)/rho(p, T)
+      = v(p, T)/v0(T).  pMolten(J, T) = p checks the inverse.
+
+\*---------------------------------------------------------------------------*/
+
+#include "materialCurves.H"
+#include "equationOfState.H"
+#include "coefficients.H"
+#include "OFstream.H"
+#include "scalarList.H"
+#include "FlatOutput.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Read an optional label (a number of points, >= 2) and echo it
+Foam::label readPoints
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const Foam::label deflt
+)
+{
+    const bool found = dict.found(key);
+    const Foam::label n = found ? dict.get<Foam::label>(key) : deflt;
+
+    Foam::Info<< "        " << key.c_str() << ' ';
+    for (Foam::label i = key.size(); i < 14; ++i)
+    {
+        Foam::Info<< ' ';
+    }
+    Foam::Info<< n << (found ? "" : " (default)") << Foam::endl;
+
+    if (n < 2)
+    {
+        Foam::formFlow::badCoeff
+        (
+            dict,
+            key,
+            "must be >= 2, found " + Foam::name(n)
+        );
+    }
+
+    return n;
+}
+
+
+//- Read an optional scalar list and echo it
+Foam::scalarList readList
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const Foam::scalarList& deflt
+)
+{
+    const bool found = dict.found(key);
+    const Foam::scalarList values
+    (
+        found ? dict.get<Foam::scalarList>(key) : deflt
+    );
+
+    Foam::Info<< "        " << key.c_str() << ' ';
+    for (Foam::label i = key.size(); i < 14; ++i)
+    {
+        Foam::Info<< ' ';
+    }
+    Foam::Info<< Foam::flatOutput(values) << (found ? "" : " (default)")
+        << Foam::endl;
+
+    if (values.empty())
+    {
+        Foam::formFlow::badCoeff(dict, key, "needs at least one value");
+    }
+
+    return values;
+}
+
+
+//- Temperature i of the uniform grid Tmin..Tmax of n points [K]
+inline Foam::scalar gridT
+(
+    const Foam::scalar Tmin,
+    const Foam::scalar Tmax,
+    const Foam::label n,
+    const Foam::label i
+)
+{
+    return (i == n - 1) ? Tmax : Tmin + (Tmax - Tmin)*i/(n - 1);
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+void Foam::materialCurves::writeEquationOfState
+(
+    const equationOfState& model,
+    const dictionary& dict,
+    const fileName& outputDir
+)
+{
+    Info<< "equationOfState curves (" << model.type() << ")" << endl;
+
+    const scalarList pressures
+    (
+        readList(dict, "pressures", scalarList({1e5, 50e6, 100e6, 150e6}))
+    );
+    const scalar Tmin = formFlow::readPositiveCoeff(dict, "Tmin", 300);
+    const scalar Tmax = formFlow::readPositiveCoeff(dict, "Tmax", 600);
+    const label nT = readPoints(dict, "points", 121);
+
+    if (!(Tmax > Tmin))
+    {
+        formFlow::badCoeff
+        (
+            dict,
+            "Tmax",
+            "must be > Tmin = " + Foam::name(Tmin)
+          + ", found " + Foam::name(Tmax)
+        );
+    }
+
+    // Density, compressibility and bulk modulus
+    {
+        const fileName file(outputDir/"density.csv");
+        OFstream os(file);
+        os.precision(15);
+
+        os  << "p,T,rho,psi,bulkModulus" << nl;
+
+        for (const scalar p : pressures)
+        {
+            for (label i = 0; i < nT; ++i)
+            {
+                const scalar T = gridT(Tmin, Tmax, nT, i);
+
+                os  << p << ',' << T << ','
+                    << model.rho(p, T) << ','
+                    << model.psi(p, T) << ','
+                    << model.bulkModulus(p, T) << nl;
+            }
+        }
+
+        Info<< "    Wrote " << file << endl;
+    }
+
+    // Molten form: the inverse of the melt branch
+    if (model.hasMoltenForm())
+    {
+        const fileName file(outputDir/"moltenForm.csv");
+        OFstream os(file);
+        os.precision(15);
+
+        os  << "T,p,J,pMolten" << nl;
+
+        scalarList moltenPressures(1, Zero);
+        for (const scalar p : pressures)
+        {
+            if (p != 0)
+            {
+                moltenPressures.append(p);
+            }
+        }
+
+        label nRows = 0;
+
+        for (const scalar p : moltenPressures)
+        {
+            for (label i = 0; i < nT; ++i)
+            {
+                const scalar T = gridT(Tmin, Tmax, nT, i);
+
+                // Both states on the melt branch, so that J = v/v0(T)
+                if (model.isMelt(p, T) && model.isMelt(0, T))
+                {
+                    const scalar J = model.rho(0, T)/model.rho(p, T);
+
+                    os  << T << ',' << p << ',' << J << ','
+                        << model.pMolten(J, T) << nl;
+
+                    ++nRows;
+                }
+            }
+        }
+
+        Info<< "    Wrote " << file << " (" << nRows
+            << " states on the melt branch)" << endl;
+    }
+}
+
+
+// ************************************************************************* //
