@@ -17,10 +17,10 @@ Class
     Foam::solidStateModels::none
 
 Description
-    No solid state: zero stress.  For a purely molten description, in
-    which the blend X sigma_solid + (1 - X) sigma_molten reduces to the
-    molten stress scaled by (1 - X); select it with X = 0 throughout (no
-    crystallisation) for a purely viscous melt.
+    No solid state: zero solid-state stress, for a purely molten
+    description.  The blend X sigma_solid + (1 - X) sigma_molten then
+    reduces to (1 - X) sigma_molten, which is the molten stress itself
+    where the material has not crystallised (X = 0).  No coefficients.
 
     \verbatim
     solidState
