@@ -57,90 +57,6 @@ Description
 #include "OFstream.H"
 #include <cmath>
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-//- Echo key, padded like the coefficient readers
-void echoKey(const Foam::word& key)
-{
-    Foam::Info<< "        " << key.c_str() << ' ';
-    for (Foam::label i = key.size(); i < 14; ++i)
-    {
-        Foam::Info<< ' ';
-    }
-}
-
-
-//- A label entry of dict, >= minValue, echoed
-Foam::label readCount
-(
-    const Foam::dictionary& dict,
-    const Foam::word& key,
-    const Foam::label deflt,
-    const Foam::label minValue
-)
-{
-    using namespace Foam;
-
-    const label value = dict.getOrDefault<label>(key, deflt);
-    echoKey(key);
-    Info<< value << (dict.found(key) ? "" : " (default)") << endl;
-
-    if (value < minValue)
-    {
-        formFlow::badCoeff
-        (
-            dict,
-            key,
-            "must be >= " + Foam::name(minValue) + ", found "
-          + Foam::name(value)
-        );
-    }
-    return value;
-}
-
-
-//- A list of scalars of dict, each > 0, echoed
-Foam::scalarList readPositiveList
-(
-    const Foam::dictionary& dict,
-    const Foam::word& key,
-    const Foam::scalarList& deflt
-)
-{
-    using namespace Foam;
-
-    const scalarList values(dict.getOrDefault<scalarList>(key, deflt));
-    echoKey(key);
-    Info<< '(';
-    forAll(values, i)
-    {
-        Info<< (i ? " " : "") << values[i];
-    }
-    Info<< ')' << (dict.found(key) ? "" : " (default)") << endl;
-
-    if (values.empty())
-    {
-        formFlow::badCoeff(dict, key, "needs at least one value");
-    }
-    for (const scalar value : values)
-    {
-        if (!(value > 0))
-        {
-            formFlow::badCoeff
-            (
-                dict, key, "values must be > 0, found " + Foam::name(value)
-            );
-        }
-    }
-    return values;
-}
-
-} // End anonymous namespace
-
-
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
 void Foam::materialCurves::writeCrystallisation
@@ -158,7 +74,7 @@ void Foam::materialCurves::writeCrystallisation
     // Sampling
     const scalarList isothermalTemperatures
     (
-        readPositiveList
+        formFlow::readPositiveScalarList
         (
             dict,
             "isothermalTemperatures",
@@ -172,12 +88,16 @@ void Foam::materialCurves::writeCrystallisation
       : 0;
     if (!fixedDuration)
     {
-        echoKey("isothermalDuration");
-        Info<< "until X = 0.999 (default)" << endl;
+        formFlow::echoEntry("isothermalDuration", "until X = 0.999", true);
     }
     const scalarList coolingRates
     (
-        readPositiveList(dict, "coolingRates", scalarList({1, 10, 50}))
+        formFlow::readPositiveScalarList
+        (
+            dict,
+            "coolingRates",
+            scalarList({1, 10, 50})
+        )
     );
     const scalar Tstart = formFlow::readPositiveCoeff(dict, "Tstart", 560);
     const scalar Tend = formFlow::readPositiveCoeff(dict, "Tend", 350);
@@ -188,8 +108,8 @@ void Foam::materialCurves::writeCrystallisation
             dict, "Tend", "must be < Tstart = " + Foam::name(Tstart)
         );
     }
-    const label steps = readCount(dict, "steps", 2000, 1);
-    const label points = readCount(dict, "points", 211, 2);
+    const label steps = formFlow::readCount(dict, "steps", 2000, 1);
+    const label points = formFlow::readCount(dict, "points", 211, 2);
 
 
     // K(T) at each cooling rate

@@ -39,75 +39,11 @@ Description
 #include "coefficients.H"
 #include "OFstream.H"
 #include "scalarList.H"
-#include "FlatOutput.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
 {
-
-//- Read an optional label (a number of points, >= 2) and echo it
-Foam::label readPoints
-(
-    const Foam::dictionary& dict,
-    const Foam::word& key,
-    const Foam::label deflt
-)
-{
-    const bool found = dict.found(key);
-    const Foam::label n = found ? dict.get<Foam::label>(key) : deflt;
-
-    Foam::Info<< "        " << key.c_str() << ' ';
-    for (Foam::label i = key.size(); i < 14; ++i)
-    {
-        Foam::Info<< ' ';
-    }
-    Foam::Info<< n << (found ? "" : " (default)") << Foam::endl;
-
-    if (n < 2)
-    {
-        Foam::formFlow::badCoeff
-        (
-            dict,
-            key,
-            "must be >= 2, found " + Foam::name(n)
-        );
-    }
-
-    return n;
-}
-
-
-//- Read an optional scalar list and echo it
-Foam::scalarList readList
-(
-    const Foam::dictionary& dict,
-    const Foam::word& key,
-    const Foam::scalarList& deflt
-)
-{
-    const bool found = dict.found(key);
-    const Foam::scalarList values
-    (
-        found ? dict.get<Foam::scalarList>(key) : deflt
-    );
-
-    Foam::Info<< "        " << key.c_str() << ' ';
-    for (Foam::label i = key.size(); i < 14; ++i)
-    {
-        Foam::Info<< ' ';
-    }
-    Foam::Info<< Foam::flatOutput(values) << (found ? "" : " (default)")
-        << Foam::endl;
-
-    if (values.empty())
-    {
-        Foam::formFlow::badCoeff(dict, key, "needs at least one value");
-    }
-
-    return values;
-}
-
 
 //- Temperature i of the uniform grid Tmin..Tmax of n points [K]
 inline Foam::scalar gridT
@@ -137,11 +73,16 @@ void Foam::materialCurves::writeEquationOfState
 
     const scalarList pressures
     (
-        readList(dict, "pressures", scalarList({1e5, 50e6, 100e6, 150e6}))
+        formFlow::readScalarList
+        (
+            dict,
+            "pressures",
+            scalarList({1e5, 50e6, 100e6, 150e6})
+        )
     );
     const scalar Tmin = formFlow::readPositiveCoeff(dict, "Tmin", 300);
     const scalar Tmax = formFlow::readPositiveCoeff(dict, "Tmax", 600);
-    const label nT = readPoints(dict, "points", 121);
+    const label nT = formFlow::readCount(dict, "points", 121, 2);
 
     if (!(Tmax > Tmin))
     {

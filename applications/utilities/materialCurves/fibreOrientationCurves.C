@@ -52,24 +52,6 @@ namespace
 
 using namespace Foam;
 
-//- Echo an entry that the coefficient readers do not cover
-template<class Type>
-void echoEntry(const word& key, const Type& value, const bool isDefault)
-{
-    Info<< "        " << key.c_str() << ' ';
-    for (label i = key.size(); i < 14; ++i)
-    {
-        Info<< ' ';
-    }
-    Info<< value;
-    if (isDefault)
-    {
-        Info<< " (default)";
-    }
-    Info<< endl;
-}
-
-
 //- Write one row of fibreShear.csv
 void writeShearRow(OFstream& os, const scalar t, const symmTensor& A)
 {
@@ -105,7 +87,7 @@ void writeShear
         }
         L = dict.get<tensor>("velocityGradient");
         gammaDot = fibreOrientationModel::shearRate(L);
-        echoEntry("velocityGradient", L, false);
+        formFlow::echoEntry("velocityGradient", L, false);
     }
     else
     {
@@ -120,27 +102,17 @@ void writeShear
         gammaDot > VSMALL ? 20/gammaDot : 20
     );
 
-    const bool stepsFound = dict.found("steps");
-    const label steps = stepsFound ? dict.get<label>("steps") : 2000;
-    echoEntry("steps", steps, !stepsFound);
-    if (steps < 1)
-    {
-        formFlow::badCoeff
-        (
-            dict,
-            "steps",
-            "must be >= 1, found " + Foam::name(steps)
-        );
-    }
+    const label steps = formFlow::readCount(dict, "steps", 2000, 1);
 
-    const bool A0Found = dict.found("A0");
     const symmTensor A0
     (
-        A0Found
-      ? dict.get<symmTensor>("A0")
-      : symmTensor(0.5, 0.5, 0, 0.5, 0, 0)
+        formFlow::readEntry
+        (
+            dict,
+            "A0",
+            symmTensor(0.5, 0.5, 0, 0.5, 0, 0)
+        )
     );
-    echoEntry("A0", A0, !A0Found);
     if
     (
         mag(tr(A0) - 1) > 1e-6

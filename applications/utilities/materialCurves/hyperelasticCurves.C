@@ -65,14 +65,13 @@ void Foam::materialCurves::writeHyperelastic
     Info<< "hyperelastic curves (" << model.type() << ")" << endl;
 
     const scalar lMax = formFlow::readPositiveCoeff(dict, "stretchMax", 5);
-    const label nPoints = dict.getOrDefault<label>("points", 81);
-    Info<< "        points         " << nPoints
-        << (dict.found("points") ? "" : " (default)") << endl;
+    const label nPoints = formFlow::readCount(dict, "points", 81, 2);
 
     const List<vector2D> states
     (
-        dict.getOrDefault<List<vector2D>>
+        formFlow::readEntry
         (
+            dict,
             "states",
             List<vector2D>
             ({
@@ -85,29 +84,16 @@ void Foam::materialCurves::writeHyperelastic
             })
         )
     );
-    Info<< "        states         " << states
-        << (dict.found("states") ? "" : " (default)") << endl;
 
     const scalarList angles
     (
-        dict.getOrDefault<scalarList>
+        formFlow::readEntry
         (
+            dict,
             "angles",
             scalarList({0, 0.3, 1.1, 1.5707963267949, 2.5})
         )
     );
-    Info<< "        angles         " << angles
-        << (dict.found("angles") ? "" : " (default)") << endl;
-
-    if (nPoints < 2)
-    {
-        formFlow::badCoeff
-        (
-            dict,
-            "points",
-            "must be >= 2, found " + Foam::name(nPoints)
-        );
-    }
 
     Info<< "    shearModulus "
         << word::printf("%.15g", model.shearModulus()).c_str() << " Pa" << nl

@@ -80,10 +80,6 @@ void Foam::materialCurves::writeSolidState
 
     const scalar lMin = formFlow::readPositiveCoeff(dict, "stretchMin", 0.9);
     const scalar lMax = formFlow::readPositiveCoeff(dict, "stretchMax", 1.1);
-    const label nPoints = dict.getOrDefault<label>("points", 41);
-    Info<< "        points         " << nPoints
-        << (dict.found("points") ? "" : " (default)") << endl;
-
     if (!(lMax > lMin))
     {
         formFlow::badCoeff
@@ -94,22 +90,12 @@ void Foam::materialCurves::writeSolidState
           + ", found " + Foam::name(lMax)
         );
     }
-    if (nPoints < 2)
-    {
-        formFlow::badCoeff
-        (
-            dict,
-            "points",
-            "must be >= 2, found " + Foam::name(nPoints)
-        );
-    }
+    const label nPoints = formFlow::readCount(dict, "points", 41, 2);
 
     const tensor Fmolten
     (
-        dict.getOrDefault<tensor>("Fmolten", tensor::I)
+        formFlow::readEntry<tensor>(dict, "Fmolten", tensor::I)
     );
-    Info<< "        Fmolten        " << Fmolten
-        << (dict.found("Fmolten") ? "" : " (default)") << endl;
     if (!(det(Fmolten) > 0))
     {
         formFlow::badCoeff
@@ -123,25 +109,23 @@ void Foam::materialCurves::writeSolidState
 
     const scalarList Xs
     (
-        dict.getOrDefault<scalarList>
+        formFlow::readEntry
         (
+            dict,
             "X",
             scalarList({-0.5, 0, 0.3, 1, 1.5})
         )
     );
-    Info<< "        X              " << Xs
-        << (dict.found("X") ? "" : " (default)") << endl;
 
     const symmTensor sigmaMolten
     (
-        dict.getOrDefault<symmTensor>
+        formFlow::readEntry
         (
+            dict,
             "sigmaMolten",
             symmTensor(-1e6, 2e5, 0, -1e6, 0, -1e6)
         )
     );
-    Info<< "        sigmaMolten    " << sigmaMolten
-        << (dict.found("sigmaMolten") ? "" : " (default)") << endl;
 
     Info<< "    maxWaveModulus "
         << word::printf("%.15g", model.maxWaveModulus()).c_str() << " Pa"

@@ -61,16 +61,7 @@ void Foam::materialCurves::writeThermal
         );
     }
 
-    const label points = dict.getOrDefault<label>("points", 61);
-    Info<< "        points         " << points
-        << (dict.found("points") ? "" : " (default)") << endl;
-    if (points < 2)
-    {
-        formFlow::badCoeff
-        (
-            dict, "points", "must be >= 2, found " + Foam::name(points)
-        );
-    }
+    const label points = formFlow::readCount(dict, "points", 61, 2);
 
     OFstream os(outputDir/"thermal.csv");
     os.precision(15);

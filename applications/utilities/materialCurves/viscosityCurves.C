@@ -39,77 +39,6 @@ Description
 #include "coefficients.H"
 #include "OFstream.H"
 #include "scalarList.H"
-#include "FlatOutput.H"
-
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-//- Read an optional label (a number of points, >= 2) and echo it
-Foam::label readPoints
-(
-    const Foam::dictionary& dict,
-    const Foam::word& key,
-    const Foam::label deflt
-)
-{
-    const bool found = dict.found(key);
-    const Foam::label n = found ? dict.get<Foam::label>(key) : deflt;
-
-    Foam::Info<< "        " << key.c_str() << ' ';
-    for (Foam::label i = key.size(); i < 14; ++i)
-    {
-        Foam::Info<< ' ';
-    }
-    Foam::Info<< n << (found ? "" : " (default)") << Foam::endl;
-
-    if (n < 2)
-    {
-        Foam::formFlow::badCoeff
-        (
-            dict,
-            key,
-            "must be >= 2, found " + Foam::name(n)
-        );
-    }
-
-    return n;
-}
-
-
-//- Read an optional scalar list and echo it
-Foam::scalarList readList
-(
-    const Foam::dictionary& dict,
-    const Foam::word& key,
-    const Foam::scalarList& deflt
-)
-{
-    const bool found = dict.found(key);
-    const Foam::scalarList values
-    (
-        found ? dict.get<Foam::scalarList>(key) : deflt
-    );
-
-    Foam::Info<< "        " << key.c_str() << ' ';
-    for (Foam::label i = key.size(); i < 14; ++i)
-    {
-        Foam::Info<< ' ';
-    }
-    Foam::Info<< Foam::flatOutput(values) << (found ? "" : " (default)")
-        << Foam::endl;
-
-    if (values.empty())
-    {
-        Foam::formFlow::badCoeff(dict, key, "needs at least one value");
-    }
-
-    return values;
-}
-
-} // End anonymous namespace
-
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
@@ -124,17 +53,22 @@ void Foam::materialCurves::writeViscosity
 
     const scalarList temperatures
     (
-        readList(dict, "temperatures", scalarList({523.15, 553.15, 583.15}))
+        formFlow::readScalarList
+        (
+            dict,
+            "temperatures",
+            scalarList({523.15, 553.15, 583.15})
+        )
     );
     const scalar p = formFlow::readCoeff(dict, "pressure", 1e5);
     const scalar gdMin =
         formFlow::readPositiveCoeff(dict, "shearRateMin", 1e-3);
     const scalar gdMax =
         formFlow::readPositiveCoeff(dict, "shearRateMax", 1e6);
-    const label nGd = readPoints(dict, "points", 91);
+    const label nGd = formFlow::readCount(dict, "points", 91, 2);
     const scalar Tmin = formFlow::readPositiveCoeff(dict, "Tmin", 400);
     const scalar Tmax = formFlow::readPositiveCoeff(dict, "Tmax", 620);
-    const label nT = readPoints(dict, "TPoints", 221);
+    const label nT = formFlow::readCount(dict, "TPoints", 221, 2);
 
     if (!(gdMax > gdMin))
     {

@@ -16,35 +16,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "coefficients.H"
-#include "IOmanip.H"
-
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-void echo
-(
-    const Foam::word& key,
-    const Foam::scalar value,
-    const bool isDefault
-)
-{
-    Foam::Info<< "        " << key.c_str() << ' ';
-    for (Foam::label i = key.size(); i < 14; ++i)
-    {
-        Foam::Info<< ' ';
-    }
-    Foam::Info<< value;
-    if (isDefault)
-    {
-        Foam::Info<< " (default)";
-    }
-    Foam::Info<< Foam::endl;
-}
-
-} // End anonymous namespace
-
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
@@ -79,7 +50,7 @@ Foam::scalar Foam::formFlow::readCoeff
 )
 {
     const scalar value = dict.get<scalar>(key);
-    echo(key, value, false);
+    echoEntry(key, value, false);
     return value;
 }
 
@@ -93,7 +64,7 @@ Foam::scalar Foam::formFlow::readCoeff
 {
     const bool found = dict.found(key);
     const scalar value = found ? dict.get<scalar>(key) : deflt;
-    echo(key, value, !found);
+    echoEntry(key, value, !found);
     return value;
 }
 
@@ -204,6 +175,70 @@ Foam::scalar Foam::formFlow::readBoundedCoeff
         );
     }
     return value;
+}
+
+
+Foam::label Foam::formFlow::readCount
+(
+    const dictionary& dict,
+    const word& key,
+    const label deflt,
+    const label minValue
+)
+{
+    const label value = readEntry<label>(dict, key, deflt);
+    if (value < minValue)
+    {
+        badCoeff
+        (
+            dict,
+            key,
+            "must be >= " + Foam::name(minValue) + ", found "
+          + Foam::name(value)
+        );
+    }
+    return value;
+}
+
+
+Foam::scalarList Foam::formFlow::readScalarList
+(
+    const dictionary& dict,
+    const word& key,
+    const scalarList& deflt
+)
+{
+    const bool found = dict.found(key);
+    const scalarList values(found ? dict.get<scalarList>(key) : deflt);
+    echoEntry(key, flatOutput(values), !found);
+
+    if (values.empty())
+    {
+        badCoeff(dict, key, "needs at least one value");
+    }
+    return values;
+}
+
+
+Foam::scalarList Foam::formFlow::readPositiveScalarList
+(
+    const dictionary& dict,
+    const word& key,
+    const scalarList& deflt
+)
+{
+    const scalarList values(readScalarList(dict, key, deflt));
+    for (const scalar value : values)
+    {
+        if (!(value > 0))
+        {
+            badCoeff
+            (
+                dict, key, "values must be > 0, found " + Foam::name(value)
+            );
+        }
+    }
+    return values;
 }
 
 

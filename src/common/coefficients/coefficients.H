@@ -33,6 +33,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "scalarList.H"
+#include "FlatOutput.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -44,6 +45,15 @@ namespace formFlow
 //- The coefficients of model modelType: the optional sub-dictionary
 //  <modelType>Coeffs, else dict itself
 const dictionary& modelCoeffs(const dictionary& dict, const word& modelType);
+
+//- Echo an entry to the log: key padded to the coefficient column, then
+//  value, then " (default)" when isDefault
+template<class Type>
+void echoEntry(const word& key, const Type& value, const bool isDefault);
+
+//- Read an optional entry of any type and echo it
+template<class Type>
+Type readEntry(const dictionary& dict, const word& key, const Type& deflt);
 
 //- Read a required scalar and echo it
 scalar readCoeff(const dictionary& dict, const word& key);
@@ -92,6 +102,33 @@ scalar readBoundedCoeff
     const scalar deflt
 );
 
+//- Read an optional label (a count of points or steps) that must be
+//  >= minValue, and echo it
+label readCount
+(
+    const dictionary& dict,
+    const word& key,
+    const label deflt,
+    const label minValue
+);
+
+//- Read an optional list of scalars that must not be empty, and echo it
+scalarList readScalarList
+(
+    const dictionary& dict,
+    const word& key,
+    const scalarList& deflt
+);
+
+//- Read an optional list of scalars that must not be empty and whose
+//  values must all be strictly positive, and echo it
+scalarList readPositiveScalarList
+(
+    const dictionary& dict,
+    const word& key,
+    const scalarList& deflt
+);
+
 //- Stop with a FatalIOError naming dict and key
 void badCoeff
 (
@@ -103,6 +140,45 @@ void badCoeff
 
 } // End namespace formFlow
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * Template Functions  * * * * * * * * * * * * * //
+
+template<class Type>
+void Foam::formFlow::echoEntry
+(
+    const word& key,
+    const Type& value,
+    const bool isDefault
+)
+{
+    Info<< "        " << key.c_str() << ' ';
+    for (label i = key.size(); i < 14; ++i)
+    {
+        Info<< ' ';
+    }
+    Info<< value;
+    if (isDefault)
+    {
+        Info<< " (default)";
+    }
+    Info<< endl;
+}
+
+
+template<class Type>
+Type Foam::formFlow::readEntry
+(
+    const dictionary& dict,
+    const word& key,
+    const Type& deflt
+)
+{
+    const bool found = dict.found(key);
+    const Type value(found ? dict.get<Type>(key) : deflt);
+    echoEntry(key, value, !found);
+    return value;
+}
+
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
