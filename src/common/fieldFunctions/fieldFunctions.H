@@ -84,7 +84,8 @@ tmp<GeoField> pointwise
 
     forAll(result.primitiveField(), i)
     {
-        result.primitiveFieldRef()[i] = op(a.primitiveField()[i], b.primitiveField()[i]);
+        result.primitiveFieldRef()[i] =
+            op(a.primitiveField()[i], b.primitiveField()[i]);
     }
 
     auto& bResult = result.boundaryFieldRef();
