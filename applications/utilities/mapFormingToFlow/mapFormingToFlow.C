@@ -1,0 +1,535 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Application
+    mapFormingToFlow
+
+Group
+    grpFormFlowUtilities
+
+Description
+    Map a formed sheet (the result of membraneFormingFoam or of any other
+    forming code, in the sheet exchange format of src/sheet) onto the mesh
+    of a squeeze-flow case, as its initial state.  Run in the flow case:
+
+        mapFormingToFlow <formingCase> [-sourceTime <time> | -latestTime]
+            [-subdivision N] [-sheet <file>] [-writeSheet <file>]
+
+    It reads <formingCase>/<time>/sheet.vtk (default: the latest time of
+    the forming case that has one) or the -sheet file, and writes into the
+    flow case's start time:
+    - alpha.melt: the volume fraction of each cell covered by the thick
+      sheet, from an N^3 lattice of samples per cell (default N = 3);
+    - T, theta, A (realised), Emolten: averages over the cell's samples
+      weighted by their coverage; cells without melt get the air state of
+      system/mapFormingToFlowDict.
+    A field the sheet does not have is not written.  Existing field files
+    keep their boundary conditions: only the internal field is replaced.
+
+    The samples are the centres of the N^3 sub-boxes of the cell's bounding
+    box; for a cell that is not its own bounding box only the samples
+    inside the cell count (polyMesh::pointInCell).  A sample covers the
+    fraction of its sub-box's extent along the sheet normal that lies
+    within the thickness (|zeta| <= h/2), and carries the fields at the
+    middle of that covered part, so a planar sheet parallel to the cell
+    faces and a linear through-thickness profile are mapped exactly;
+    subCellCoverage off uses the plain point test (1 inside, 0 outside,
+    fields at the sample).
+
+SourceFiles
+    mapFormingToFlow.C
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "formingSheet.H"
+#include "formingSheetSearch.H"
+#include "polymerMaterial.H"
+#include "crystallisationModel.H"
+#include "fibreOrientationModel.H"
+#include "coefficients.H"
+#include "meshSearch.H"
+#include "boundBox.H"
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+//- Fraction of [zeta - w, zeta + w] inside [-h/2, h/2]; the point test
+//  for w = 0
+static scalar coverage(const scalar zeta, const scalar h, const scalar w)
+{
+    if (w <= 0)
+    {
+        return (mag(zeta) <= 0.5*h ? 1 : 0);
+    }
+    const scalar overlap = min(zeta + w, 0.5*h) - max(zeta - w, -0.5*h);
+    return min(max(overlap/(2*w), scalar(0)), scalar(1));
+}
+
+
+//- Write a mapped internal field: into the existing field file (keeping
+//  its boundary conditions) or into a new one with zeroGradient patches
+template<class Type>
+static void writeMapped
+(
+    const fvMesh& mesh,
+    const word& name,
+    const dimensionSet& dims,
+    const Field<Type>& values
+)
+{
+    typedef GeometricField<Type, fvPatchField, volMesh> fieldType;
+
+    IOobject io
+    (
+        name,
+        mesh.time().timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+
+    if (io.typeHeaderOk<fieldType>(true))
+    {
+        fieldType fld(io, mesh);
+        fld.primitiveFieldRef() = values;
+        fld.write();
+        Info<< "    " << name << ": internal field replaced in "
+            << fld.objectPath() << endl;
+    }
+    else if (isFile(io.objectPath()))
+    {
+        FatalErrorInFunction
+            << "The existing field file " << io.objectPath()
+            << " is not a " << fieldType::typeName
+            << ": correct or remove it" << exit(FatalError);
+    }
+    else
+    {
+        io.readOpt() = IOobject::NO_READ;
+        fieldType fld
+        (
+            io,
+            mesh,
+            dimensioned<Type>(dims, Zero),
+            "zeroGradient"
+        );
+        fld.primitiveFieldRef() = values;
+        fld.write();
+        Info<< "    " << name << ": new file (zeroGradient patches) "
+            << fld.objectPath() << endl;
+    }
+}
+
+
+//- The sheet file of a forming case: -sheet, else <case>/<time>/sheet.vtk
+//  for -sourceTime, -latestTime or (default) the latest time that has one
+static fileName sheetFile(const argList& args)
+{
+    fileName file;
+    if (args.readIfPresent("sheet", file))
+    {
+        return file.expand();
+    }
+
+    if (args.size() < 2)
+    {
+        FatalErrorInFunction
+            << "Give the forming case (or -sheet <file>)"
+            << exit(FatalError);
+    }
+    const fileName formingCase(args[1]);
+    const instantList times = TimePaths::findTimes(formingCase);
+
+    if (times.empty())
+    {
+        FatalErrorInFunction
+            << "No time directories in the forming case " << formingCase
+            << exit(FatalError);
+    }
+
+    if (args.found("sourceTime"))
+    {
+        const scalar t = args.get<scalar>("sourceTime");
+        const label timei = TimePaths::findClosestTimeIndex(times, t);
+        return formingCase/times[timei].name()/"sheet.vtk";
+    }
+    if (args.found("latestTime"))
+    {
+        return formingCase/times.last().name()/"sheet.vtk";
+    }
+    forAllReverse(times, timei)
+    {
+        const fileName f(formingCase/times[timei].name()/"sheet.vtk");
+        if (isFile(f))
+        {
+            return f;
+        }
+    }
+    FatalErrorInFunction
+        << "No time of the forming case " << formingCase
+        << " has a sheet.vtk" << exit(FatalError);
+    return fileName::null;
+}
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Map a formed sheet (sheet.vtk of a forming case) onto the flow"
+        " mesh: alpha.melt, T, theta, A and Emolten at the start time"
+    );
+    argList::noParallel();
+    argList::noMandatoryArgs();
+    argList::addArgument("formingCase");
+    argList::addOption
+    (
+        "sourceTime",
+        "time",
+        "The forming case's time to map (default: latest with sheet.vtk)"
+    );
+    argList::addBoolOption
+    (
+        "latestTime",
+        "Map the forming case's latest time"
+    );
+    argList::addOption
+    (
+        "subdivision",
+        "N",
+        "Samples per cell and direction (default 3, or the dictionary's)"
+    );
+    argList::addOption
+    (
+        "sheet",
+        "file",
+        "Map this sheet file instead of one of the forming case"
+    );
+
+    argList::addOption
+    (
+        "writeSheet",
+        "file",
+        "Also write the sheet as read (theta from X converted) to this file"
+    );
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    // The mapped state is written in full precision whatever the case's
+    // writePrecision (trace of A = 1 to round-off)
+    IOstream::defaultPrecision(max(IOstream::defaultPrecision(), 15u));
+
+    // Settings
+    IOdictionary mapDict
+    (
+        IOobject
+        (
+            "mapFormingToFlowDict",
+            runTime.system(),
+            runTime,
+            IOobject::READ_IF_PRESENT,
+            IOobject::NO_WRITE
+        ),
+        dictionary()
+    );
+
+    Info<< nl << "Settings (" << mapDict.objectPath() << ")" << endl;
+    label N = formFlow::readCount(mapDict, "subdivision", 3, 1);
+    if (args.readIfPresent("subdivision", N))
+    {
+        Info<< "    subdivision " << N << " (command line)" << endl;
+        if (N < 1)
+        {
+            FatalErrorInFunction
+                << "-subdivision must be >= 1, not " << N
+                << exit(FatalError);
+        }
+    }
+    const word interpolation =
+        formFlow::readEntry<word>(mapDict, "interpolation", "linear");
+    if (interpolation != "linear" && interpolation != "faceValue")
+    {
+        formFlow::badCoeff
+        (
+            mapDict, "interpolation", "must be linear or faceValue"
+        );
+    }
+    const bool subCellCoverage =
+        formFlow::readEntry<Switch>(mapDict, "subCellCoverage", true);
+
+    const dictionary& airDict = mapDict.subOrEmptyDict("air");
+    Info<< "Air state (" << airDict.name() << ")" << endl;
+    const scalar airT = formFlow::readPositiveCoeff(airDict, "T", 293.15);
+    const scalar airTheta =
+        formFlow::readNonNegativeCoeff(airDict, "theta", 0);
+    const symmTensor airA
+    (
+        fibreOrientationModel::realise
+        (
+            formFlow::readEntry<symmTensor>
+            (
+                airDict, "A", symmTensor::I/3
+            )
+        )
+    );
+    const symmTensor airEmolten
+    (
+        formFlow::readEntry<symmTensor>(airDict, "Emolten", symmTensor::zero)
+    );
+
+    // The sheet
+    const fileName file(sheetFile(args));
+    Info<< nl << "Reading sheet " << file << endl;
+    if (!isFile(file))
+    {
+        FatalErrorInFunction
+            << "Sheet file " << file << " not found"
+            << exit(FatalError);
+    }
+    formingSheet sheet(file);
+
+    Info<< "    " << sheet.points().size() << " points, " << sheet.size()
+        << " faces, h " << min(sheet.h()) << " to " << max(sheet.h())
+        << " m; fields h";
+    if (sheet.hasT()) Info<< " T";
+    if (sheet.hasTheta()) Info<< " theta";
+    if (sheet.hasX()) Info<< " X";
+    if (sheet.hasA()) Info<< " A";
+    if (sheet.hasEmolten()) Info<< " Emolten";
+    if (sheet.hasTlayers()) Info<< " Tlayers(" << sheet.Tlayers().size()
+        << ')';
+    Info<< endl;
+
+    if (sheet.hasX() && !sheet.hasTheta())
+    {
+        // theta from X with the card's Avrami index
+        polymerMaterial material(runTime);
+        const scalar n = material.crystallisation().n();
+        Info<< "    theta from X with the card's Avrami index n = " << n
+            << endl;
+        sheet.setThetaFromX(n);
+    }
+
+    fileName copyFile;
+    if (args.readIfPresent("writeSheet", copyFile))
+    {
+        sheet.write(copyFile.expand());
+        Info<< "    written to " << copyFile << endl;
+    }
+
+    const formingSheetSearch search(sheet, interpolation == "linear");
+    const scalar sheetVolume = sheet.volume();
+
+    // Sheet parts outside the flow mesh
+    {
+        meshSearch ms(mesh);
+        const pointField centres(sheet.faceCentres());
+        label nOutside = 0;
+        forAll(centres, facei)
+        {
+            if (ms.findCell(centres[facei]) < 0)
+            {
+                if (nOutside < 10)
+                {
+                    WarningInFunction
+                        << "Sheet face " << facei << " centre "
+                        << centres[facei] << " is outside the flow mesh"
+                        << endl;
+                }
+                ++nOutside;
+            }
+        }
+        if (nOutside)
+        {
+            WarningInFunction
+                << nOutside << " of " << centres.size()
+                << " sheet face centres are outside the flow mesh:"
+                << " their melt is not mapped" << endl;
+        }
+    }
+
+    // Sample the cells
+    const bool hasT = sheet.hasT() || sheet.hasTlayers();
+    const bool hasTheta = sheet.hasTheta();
+    const bool hasA = sheet.hasA();
+    const bool hasEmolten = sheet.hasEmolten();
+
+    scalarField alpha(mesh.nCells(), Zero);
+    scalarField T(mesh.nCells(), airT);
+    scalarField theta(mesh.nCells(), airTheta);
+    symmTensorField A(mesh.nCells(), airA);
+    symmTensorField Emolten(mesh.nCells(), airEmolten);
+
+    const pointField& pts = mesh.points();
+    const labelListList& cellPoints = mesh.cellPoints();
+    const scalarField& V = mesh.V();
+    const scalar halfH = 0.5*search.hMax();
+
+    label nSheetCells = 0;
+    formingSheetSearch::location loc;
+
+    forAll(cellPoints, celli)
+    {
+        boundBox bb(pts, cellPoints[celli], false);
+        const vector span = bb.span();
+
+        if (!search.near(bb.centre(), halfH + 0.5*mag(span)))
+        {
+            continue;
+        }
+
+        const bool isBox = mag(bb.volume() - V[celli]) <= 1e-9*V[celli];
+        const vector s = span/N;
+        const scalar searchDistance = halfH + 0.5*mag(s);
+
+        label nIn = 0;
+        scalar sumW = 0;
+        scalar sumT = 0;
+        scalar sumTheta = 0;
+        symmTensor sumA = Zero;
+        symmTensor sumE = Zero;
+
+        for (label i = 0; i < N; ++i)
+        {
+            for (label j = 0; j < N; ++j)
+            {
+                for (label k = 0; k < N; ++k)
+                {
+                    const point x
+                    (
+                        bb.min().x() + (i + 0.5)*s.x(),
+                        bb.min().y() + (j + 0.5)*s.y(),
+                        bb.min().z() + (k + 0.5)*s.z()
+                    );
+                    if
+                    (
+                        !isBox
+                     && !mesh.pointInCell(x, celli, polyMesh::FACE_DIAG_TRIS)
+                    )
+                    {
+                        continue;
+                    }
+                    ++nIn;
+
+                    if (!search.locate(x, searchDistance, loc))
+                    {
+                        continue;
+                    }
+                    const vector& n = loc.normal;
+                    const scalar w =
+                        subCellCoverage
+                      ? 0.5
+                       *(
+                            mag(n.x())*s.x() + mag(n.y())*s.y()
+                          + mag(n.z())*s.z()
+                        )
+                      : 0;
+                    const scalar c = coverage(loc.zeta, loc.h, w);
+                    if (c <= 0)
+                    {
+                        continue;
+                    }
+                    if (w > 0)
+                    {
+                        // Fields at the middle of the covered part of the
+                        // sub-box's normal extent: exact cell averages of
+                        // a linear through-thickness profile
+                        loc.zeta =
+                            0.5
+                           *(
+                                max(loc.zeta - w, -0.5*loc.h)
+                              + min(loc.zeta + w, 0.5*loc.h)
+                            );
+                    }
+                    sumW += c;
+                    if (hasT) sumT += c*search.T(loc);
+                    if (hasTheta) sumTheta += c*search.theta(loc);
+                    if (hasA) sumA += c*search.A(loc);
+                    if (hasEmolten) sumE += c*search.Emolten(loc);
+                }
+            }
+        }
+
+        if (nIn == 0 || sumW <= 0)
+        {
+            continue;
+        }
+
+        ++nSheetCells;
+        alpha[celli] = min(sumW/nIn, scalar(1));
+        if (hasT) T[celli] = sumT/sumW;
+        if (hasTheta) theta[celli] = sumTheta/sumW;
+        if (hasA) A[celli] = fibreOrientationModel::realise(sumA/sumW);
+        if (hasEmolten) Emolten[celli] = sumE/sumW;
+    }
+
+    const scalar meltVolume = sum(alpha*V);
+    Info<< nl << "Mapped " << nSheetCells << " of " << mesh.nCells()
+        << " cells with " << N << "^3 samples each" << nl
+        << "    sheet volume       " << sheetVolume << " m3" << nl
+        << "    mapped melt volume " << meltVolume << " m3" << nl
+        << "    relative difference "
+        << (meltVolume - sheetVolume)/max(sheetVolume, VSMALL) << nl
+        << endl;
+
+    Info<< "Writing fields at time " << runTime.timeName() << endl;
+    writeMapped(mesh, "alpha.melt", dimless, alpha);
+    if (hasT)
+    {
+        writeMapped(mesh, "T", dimTemperature, T);
+    }
+    else
+    {
+        Info<< "    T: not in the sheet, not written" << endl;
+    }
+    if (hasTheta)
+    {
+        writeMapped(mesh, "theta", dimless, theta);
+    }
+    else
+    {
+        Info<< "    theta: not in the sheet, not written" << endl;
+    }
+    if (hasA)
+    {
+        writeMapped(mesh, "A", dimless, A);
+    }
+    else
+    {
+        Info<< "    A: not in the sheet, not written" << endl;
+    }
+    if (hasEmolten)
+    {
+        writeMapped(mesh, "Emolten", dimless, Emolten);
+    }
+    else
+    {
+        Info<< "    Emolten: not in the sheet, not written" << endl;
+    }
+
+    Info<< nl << "End" << nl << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,730 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Description
+    Reader and writer of the sheet file: legacy VTK ASCII POLYDATA with
+    CELL_DATA.  The reader is a small streaming tokeniser: it accepts
+    versions 4.2 and 5.1 (OFFSETS/CONNECTIVITY), SCALARS, FIELD, VECTORS,
+    NORMALS, TENSORS and TENSORS6 arrays, skips METADATA blocks and
+    POINT_DATA, and stops with a FatalIOError naming the file and line on
+    anything it cannot use.
+
+\*---------------------------------------------------------------------------*/
+
+#include "formingSheet.H"
+#include "IFstream.H"
+#include "OFstream.H"
+#include "HashTable.H"
+#include "DynamicList.H"
+
+#include <cstdlib>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- Streaming whitespace tokeniser of a legacy VTK file
+class vtkTokeniser
+{
+    IFstream& is_;
+    DynamicList<std::string> words_;
+    label wordi_;
+    bool blank_;
+
+    //- Read the next line into words_; false at end of file
+    bool readLine()
+    {
+        std::string line;
+        if (!is_.good())
+        {
+            return false;
+        }
+        is_.getLine(line);
+        if (!is_.good() && line.empty())
+        {
+            return false;
+        }
+        words_.clear();
+        wordi_ = 0;
+        std::string::size_type pos = 0;
+        while (true)
+        {
+            pos = line.find_first_not_of(" \t\r\n", pos);
+            if (pos == std::string::npos)
+            {
+                break;
+            }
+            const std::string::size_type end =
+                line.find_first_of(" \t\r\n", pos);
+            words_.append(line.substr(pos, end - pos));
+            pos = end;
+        }
+        blank_ = words_.empty();
+        return true;
+    }
+
+
+public:
+
+    explicit vtkTokeniser(IFstream& is)
+    :
+        is_(is),
+        wordi_(0),
+        blank_(false)
+    {}
+
+    IFstream& stream()
+    {
+        return is_;
+    }
+
+    //- The next token; false at end of file
+    bool next(std::string& w)
+    {
+        while (wordi_ >= words_.size())
+        {
+            if (!readLine())
+            {
+                return false;
+            }
+        }
+        w = words_[wordi_++];
+        return true;
+    }
+
+    //- The next token, which must exist
+    std::string get(const char* what)
+    {
+        std::string w;
+        if (!next(w))
+        {
+            FatalIOErrorInFunction(is_)
+                << "Unexpected end of file reading " << what
+                << exit(FatalIOError);
+        }
+        return w;
+    }
+
+    //- The rest of the current line as one string
+    std::string restOfLine()
+    {
+        std::string s;
+        while (wordi_ < words_.size())
+        {
+            if (s.size())
+            {
+                s += ' ';
+            }
+            s += words_[wordi_++];
+        }
+        return s;
+    }
+
+    //- Read the next line whole (for the header lines)
+    std::string line(const char* what)
+    {
+        if (!readLine())
+        {
+            FatalIOErrorInFunction(is_)
+                << "Unexpected end of file reading " << what
+                << exit(FatalIOError);
+        }
+        return restOfLine();
+    }
+
+    //- Skip a METADATA block: everything up to a blank line
+    void skipMetadata()
+    {
+        wordi_ = words_.size();
+        while (readLine())
+        {
+            if (blank_)
+            {
+                return;
+            }
+        }
+    }
+
+    scalar getScalar(const char* what)
+    {
+        const std::string w = get(what);
+        char* end = nullptr;
+        const double value = std::strtod(w.c_str(), &end);
+        if (end == w.c_str() || *end != '\0')
+        {
+            FatalIOErrorInFunction(is_)
+                << "Expected a number for " << what << ", found '"
+                << w.c_str() << "'" << exit(FatalIOError);
+        }
+        return value;
+    }
+
+    label getLabel(const char* what)
+    {
+        const std::string w = get(what);
+        char* end = nullptr;
+        const long value = std::strtol(w.c_str(), &end, 10);
+        if (end == w.c_str() || *end != '\0')
+        {
+            FatalIOErrorInFunction(is_)
+                << "Expected an integer for " << what << ", found '"
+                << w.c_str() << "'" << exit(FatalIOError);
+        }
+        return label(value);
+    }
+};
+
+
+//- One CELL_DATA array: number of components and values, tuple-major
+struct vtkArray
+{
+    label nComponents;
+    scalarField values;
+};
+
+
+//- Read n*nComp numbers into an array
+static vtkArray readArray
+(
+    vtkTokeniser& tok,
+    const label nTuples,
+    const label nComponents,
+    const char* what
+)
+{
+    vtkArray arr;
+    arr.nComponents = nComponents;
+    arr.values.setSize(nTuples*nComponents);
+    forAll(arr.values, i)
+    {
+        arr.values[i] = tok.getScalar(what);
+    }
+    return arr;
+}
+
+
+//- Symmetric tensors from 6 (xx xy xz yy yz zz) or 9 components
+static symmTensorField toSymmTensor
+(
+    const vtkArray& arr,
+    const word& name,
+    const fileName& file,
+    const bool vtkTensors6
+)
+{
+    const label n = arr.nComponents;
+    const label nTuples = (n ? arr.values.size()/n : 0);
+    symmTensorField result(nTuples);
+    const scalarField& v = arr.values;
+
+    if (n == 6 && !vtkTensors6)
+    {
+        forAll(result, i)
+        {
+            result[i] = symmTensor
+            (
+                v[6*i], v[6*i + 1], v[6*i + 2],
+                v[6*i + 3], v[6*i + 4], v[6*i + 5]
+            );
+        }
+    }
+    else if (n == 6)
+    {
+        // VTK's TENSORS6 order: xx yy zz xy yz xz
+        forAll(result, i)
+        {
+            result[i] = symmTensor
+            (
+                v[6*i], v[6*i + 3], v[6*i + 5],
+                v[6*i + 1], v[6*i + 4], v[6*i + 2]
+            );
+        }
+    }
+    else if (n == 9)
+    {
+        forAll(result, i)
+        {
+            const tensor t
+            (
+                v[9*i], v[9*i + 1], v[9*i + 2],
+                v[9*i + 3], v[9*i + 4], v[9*i + 5],
+                v[9*i + 6], v[9*i + 7], v[9*i + 8]
+            );
+            result[i] = symm(t);
+        }
+    }
+    else
+    {
+        FatalErrorInFunction
+            << "Sheet " << file << ": CELL_DATA array " << name << " has "
+            << n << " components (expected 6: xx xy xz yy yz zz, or 9)"
+            << exit(FatalError);
+    }
+    return result;
+}
+
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::formingSheet::read(const fileName& file)
+{
+    name_ = file;
+
+    IFstream is(file);
+    if (!is.good())
+    {
+        FatalErrorInFunction
+            << "Cannot open sheet file " << file
+            << exit(FatalError);
+    }
+
+    vtkTokeniser tok(is);
+
+    // Header: version line, title, ASCII, DATASET POLYDATA
+    const std::string versionLine = tok.line("the version line");
+    if (versionLine.find("vtk DataFile") == std::string::npos)
+    {
+        FatalIOErrorInFunction(is)
+            << "Not a legacy VTK file (first line '" << versionLine.c_str()
+            << "')" << exit(FatalIOError);
+    }
+    const bool v5 = (versionLine.find("Version 5") != std::string::npos);
+    tok.line("the title");
+
+    const std::string format = tok.get("the format");
+    if (format != "ASCII")
+    {
+        FatalIOErrorInFunction(is)
+            << "Only ASCII legacy VTK is supported, not " << format.c_str()
+            << exit(FatalIOError);
+    }
+    if (tok.get("DATASET") != "DATASET" || tok.get("the type") != "POLYDATA")
+    {
+        FatalIOErrorInFunction(is)
+            << "Expected DATASET POLYDATA" << exit(FatalIOError);
+    }
+
+    points_.clear();
+    faces_.clear();
+    h_.clear();
+    T_.clear();
+    theta_.clear();
+    X_.clear();
+    A_.clear();
+    Emolten_.clear();
+    Tlayers_.clear();
+
+    HashTable<vtkArray> arrays;
+    wordHashSet tensors6;
+
+    enum sectionType { NONE, POINTDATA, CELLDATA };
+    sectionType section = NONE;
+    label nData = 0;
+
+    std::string key;
+    while (tok.next(key))
+    {
+        if (key == "METADATA")
+        {
+            tok.skipMetadata();
+        }
+        else if (key == "POINTS")
+        {
+            const label n = tok.getLabel("the number of POINTS");
+            tok.get("the POINTS data type");
+            points_.setSize(n);
+            forAll(points_, pointi)
+            {
+                for (direction d = 0; d < 3; ++d)
+                {
+                    points_[pointi][d] = tok.getScalar("POINTS");
+                }
+            }
+        }
+        else if
+        (
+            key == "POLYGONS" || key == "VERTICES" || key == "LINES"
+         || key == "TRIANGLE_STRIPS"
+        )
+        {
+            const label a = tok.getLabel("the cell count");
+            const label b = tok.getLabel("the cell list size");
+            const label nCells = (v5 ? max(a - 1, label(0)) : a);
+
+            if (key != "POLYGONS" && nCells > 0)
+            {
+                FatalIOErrorInFunction(is)
+                    << "The sheet must consist of POLYGONS only; found "
+                    << nCells << ' ' << key.c_str() << exit(FatalIOError);
+            }
+
+            if (v5)
+            {
+                labelList offsets(a);
+                labelList connectivity(b);
+                if (tok.get("OFFSETS") != "OFFSETS")
+                {
+                    FatalIOErrorInFunction(is)
+                        << "Expected OFFSETS after " << key.c_str()
+                        << exit(FatalIOError);
+                }
+                tok.get("the OFFSETS data type");
+                forAll(offsets, i)
+                {
+                    offsets[i] = tok.getLabel("OFFSETS");
+                }
+                if (tok.get("CONNECTIVITY") != "CONNECTIVITY")
+                {
+                    FatalIOErrorInFunction(is)
+                        << "Expected CONNECTIVITY after OFFSETS"
+                        << exit(FatalIOError);
+                }
+                tok.get("the CONNECTIVITY data type");
+                forAll(connectivity, i)
+                {
+                    connectivity[i] = tok.getLabel("CONNECTIVITY");
+                }
+                if (key == "POLYGONS")
+                {
+                    faces_.setSize(nCells);
+                    forAll(faces_, facei)
+                    {
+                        const label start = offsets[facei];
+                        const label end = offsets[facei + 1];
+                        if (start < 0 || end > b || end < start)
+                        {
+                            FatalIOErrorInFunction(is)
+                                << "Bad OFFSETS of polygon " << facei
+                                << exit(FatalIOError);
+                        }
+                        face& f = faces_[facei];
+                        f.setSize(end - start);
+                        forAll(f, fp)
+                        {
+                            f[fp] = connectivity[start + fp];
+                        }
+                    }
+                }
+            }
+            else
+            {
+                faces_.setSize(nCells);
+                label nRead = 0;
+                forAll(faces_, facei)
+                {
+                    const label nPts = tok.getLabel("a polygon size");
+                    if (nPts < 0 || nRead + nPts + 1 > b)
+                    {
+                        FatalIOErrorInFunction(is)
+                            << "Bad size " << nPts << " of polygon "
+                            << facei << exit(FatalIOError);
+                    }
+                    face& f = faces_[facei];
+                    f.setSize(nPts);
+                    forAll(f, fp)
+                    {
+                        f[fp] = tok.getLabel("POLYGONS");
+                    }
+                    nRead += nPts + 1;
+                }
+            }
+        }
+        else if (key == "POINT_DATA")
+        {
+            section = POINTDATA;
+            nData = tok.getLabel("the number of POINT_DATA");
+            WarningInFunction
+                << "Sheet " << file << ": POINT_DATA ignored (the sheet"
+                << " fields are CELL_DATA; scripts/sheetImport averages"
+                << " point data to faces)" << endl;
+        }
+        else if (key == "CELL_DATA")
+        {
+            section = CELLDATA;
+            nData = tok.getLabel("the number of CELL_DATA");
+            if (nData != faces_.size())
+            {
+                FatalIOErrorInFunction(is)
+                    << "CELL_DATA " << nData << " does not match the "
+                    << faces_.size() << " POLYGONS" << exit(FatalIOError);
+            }
+        }
+        else if (section == NONE)
+        {
+            FatalIOErrorInFunction(is)
+                << "Unexpected '" << key.c_str() << "'"
+                << exit(FatalIOError);
+        }
+        else
+        {
+            // An array of the current section
+            DynamicList<word> names;
+            DynamicList<label> nComps;
+
+            if (key == "SCALARS")
+            {
+                names.append(word::validate(tok.get("a SCALARS name")));
+                tok.get("the SCALARS data type");
+                // Optional number of components, then LOOKUP_TABLE
+                std::string w = tok.get("LOOKUP_TABLE");
+                label nComp = 1;
+                if (w != "LOOKUP_TABLE")
+                {
+                    nComp = std::atol(w.c_str());
+                    w = tok.get("LOOKUP_TABLE");
+                }
+                if (w != "LOOKUP_TABLE")
+                {
+                    FatalIOErrorInFunction(is)
+                        << "Expected LOOKUP_TABLE after SCALARS "
+                        << names.last() << exit(FatalIOError);
+                }
+                tok.get("the LOOKUP_TABLE name");
+                nComps.append(nComp);
+            }
+            else if (key == "VECTORS" || key == "NORMALS")
+            {
+                names.append(word::validate(tok.get("an array name")));
+                tok.get("the data type");
+                nComps.append(3);
+            }
+            else if (key == "TENSORS" || key == "TENSORS6")
+            {
+                names.append(word::validate(tok.get("a TENSORS name")));
+                tok.get("the TENSORS data type");
+                nComps.append(key == "TENSORS" ? 9 : 6);
+                if (key == "TENSORS6")
+                {
+                    tensors6.insert(names.last());
+                }
+            }
+            else if (key == "FIELD")
+            {
+                tok.get("the FIELD name");
+                const label nArrays = tok.getLabel("the FIELD array count");
+                for (label arrayi = 0; arrayi < nArrays; ++arrayi)
+                {
+                    std::string name = tok.get("a FIELD array name");
+                    if (name == "METADATA")
+                    {
+                        tok.skipMetadata();
+                        name = tok.get("a FIELD array name");
+                    }
+                    const word arrayName(word::validate(name));
+                    const label nComp = tok.getLabel("components");
+                    const label nTuples = tok.getLabel("tuples");
+                    tok.get("the FIELD array data type");
+                    if (nTuples != nData)
+                    {
+                        FatalIOErrorInFunction(is)
+                            << "FIELD array " << arrayName << " has "
+                            << nTuples << " tuples, expected " << nData
+                            << exit(FatalIOError);
+                    }
+                    vtkArray arr =
+                        readArray(tok, nTuples, nComp, "a FIELD array");
+                    if (section == CELLDATA)
+                    {
+                        arrays.set(arrayName, arr);
+                    }
+                }
+                continue;
+            }
+            else
+            {
+                FatalIOErrorInFunction(is)
+                    << "Unsupported legacy VTK keyword '" << key.c_str()
+                    << "'" << exit(FatalIOError);
+            }
+
+            vtkArray arr = readArray(tok, nData, nComps[0], "an array");
+            if (section == CELLDATA)
+            {
+                arrays.set(names[0], arr);
+            }
+        }
+    }
+
+    // Assign the known arrays
+    const char* scalarNames[] = {"h", "T", "theta", "X"};
+    for (const char* cname : scalarNames)
+    {
+        const word name(cname);
+        if (arrays.found(name))
+        {
+            const vtkArray& arr = arrays[name];
+            if (arr.nComponents != 1)
+            {
+                FatalErrorInFunction
+                    << "Sheet " << file << ": CELL_DATA array " << name
+                    << " has " << arr.nComponents
+                    << " components, expected 1" << exit(FatalError);
+            }
+            setField(name, arr.values);
+        }
+    }
+
+    const char* tensorNames[] = {"A", "Emolten"};
+    for (const char* cname : tensorNames)
+    {
+        const word name(cname);
+        if (arrays.found(name))
+        {
+            setField
+            (
+                name,
+                toSymmTensor(arrays[name], name, file, tensors6.found(name))
+            );
+        }
+    }
+
+    if (arrays.found("Tlayers"))
+    {
+        const vtkArray& arr = arrays["Tlayers"];
+        const label nLayers = arr.nComponents;
+        if (nLayers < 2)
+        {
+            FatalErrorInFunction
+                << "Sheet " << file << ": CELL_DATA array Tlayers has "
+                << nLayers << " components, needs at least 2"
+                << exit(FatalError);
+        }
+        List<scalarField> layers(nLayers, scalarField(faces_.size()));
+        forAll(faces_, facei)
+        {
+            for (label layeri = 0; layeri < nLayers; ++layeri)
+            {
+                layers[layeri][facei] = arr.values[nLayers*facei + layeri];
+            }
+        }
+        setTlayers(layers);
+    }
+
+    check();
+}
+
+
+void Foam::formingSheet::write(const fileName& file) const
+{
+    check();
+
+    OFstream os(file);
+    if (!os.good())
+    {
+        FatalErrorInFunction
+            << "Cannot write sheet file " << file << exit(FatalError);
+    }
+    os.precision(12);
+
+    os  << "# vtk DataFile Version 4.2" << nl
+        << "formFlowFoam forming sheet" << nl
+        << "ASCII" << nl
+        << "DATASET POLYDATA" << nl
+        << "POINTS " << points_.size() << " double" << nl;
+    forAll(points_, pointi)
+    {
+        const point& p = points_[pointi];
+        os  << p.x() << ' ' << p.y() << ' ' << p.z() << nl;
+    }
+
+    label nEntries = 0;
+    forAll(faces_, facei)
+    {
+        nEntries += faces_[facei].size() + 1;
+    }
+    os  << "POLYGONS " << faces_.size() << ' ' << nEntries << nl;
+    forAll(faces_, facei)
+    {
+        const face& f = faces_[facei];
+        os  << f.size();
+        forAll(f, fp)
+        {
+            os  << ' ' << f[fp];
+        }
+        os  << nl;
+    }
+
+    const label nArrays =
+        1 + hasT() + hasTheta() + hasX() + hasA() + hasEmolten()
+      + hasTlayers();
+
+    os  << "CELL_DATA " << faces_.size() << nl
+        << "FIELD FieldData " << nArrays << nl;
+
+    auto writeScalars = [&](const char* name, const scalarField& fld)
+    {
+        os  << name << " 1 " << fld.size() << " double" << nl;
+        forAll(fld, i)
+        {
+            os  << fld[i] << nl;
+        }
+    };
+
+    auto writeSymmTensors = [&](const char* name, const symmTensorField& fld)
+    {
+        os  << name << " 6 " << fld.size() << " double" << nl;
+        forAll(fld, i)
+        {
+            const symmTensor& t = fld[i];
+            os  << t.xx() << ' ' << t.xy() << ' ' << t.xz() << ' '
+                << t.yy() << ' ' << t.yz() << ' ' << t.zz() << nl;
+        }
+    };
+
+    writeScalars("h", h_);
+    if (hasT())
+    {
+        writeScalars("T", T_);
+    }
+    if (hasTheta())
+    {
+        writeScalars("theta", theta_);
+    }
+    if (hasX())
+    {
+        writeScalars("X", X_);
+    }
+    if (hasA())
+    {
+        writeSymmTensors("A", A_);
+    }
+    if (hasEmolten())
+    {
+        writeSymmTensors("Emolten", Emolten_);
+    }
+    if (hasTlayers())
+    {
+        os  << "Tlayers " << Tlayers_.size() << ' ' << faces_.size()
+            << " double" << nl;
+        forAll(faces_, facei)
+        {
+            forAll(Tlayers_, layeri)
+            {
+                if (layeri)
+                {
+                    os  << ' ';
+                }
+                os  << Tlayers_[layeri][facei];
+            }
+            os  << nl;
+        }
+    }
+}
+
+
+// ************************************************************************* //
