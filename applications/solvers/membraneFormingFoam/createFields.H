@@ -1,0 +1,358 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+\*---------------------------------------------------------------------------*/
+
+if (Pstream::parRun())
+{
+    FatalErrorInFunction
+        << "membraneFormingFoam runs serial only: the nodes of the sheet "
+        << "are not synchronised across processors" << exit(FatalError);
+}
+
+Info<< "Reading constant/membraneProperties\n" << endl;
+
+IOdictionary membraneProperties
+(
+    IOobject
+    (
+        "membraneProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE
+    )
+);
+
+// The material card: the hyperelastic law and the density
+polymerMaterial material(mesh);
+
+//- Sheet temperature [K] and pressure [Pa] of the density
+const scalar sheetT = formFlow::readPositiveCoeff(membraneProperties, "T");
+const scalar sheetP =
+    formFlow::readPositiveCoeff(membraneProperties, "pRef", 1e5);
+const scalar sheetRho = material.eos().rho(sheetP, sheetT);
+
+Info<< "Reading field h\n" << endl;
+
+areaScalarField h
+(
+    IOobject
+    (
+        "h",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    aMesh
+);
+
+areaScalarField lambda1
+(
+    IOobject
+    (
+        "lambda1",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    aMesh,
+    dimensionedScalar("one", dimless, 1)
+);
+
+areaScalarField lambda2
+(
+    IOobject
+    (
+        "lambda2",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    aMesh,
+    dimensionedScalar("one", dimless, 1)
+);
+
+areaScalarField sigma1
+(
+    IOobject
+    (
+        "sigma1",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    aMesh,
+    dimensionedScalar("zero", dimPressure, Zero)
+);
+
+areaScalarField sigma2
+(
+    IOobject
+    (
+        "sigma2",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    aMesh,
+    dimensionedScalar("zero", dimPressure, Zero)
+);
+
+areaVectorField direction1
+(
+    IOobject
+    (
+        "direction1",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    aMesh,
+    dimensionedVector("zero", dimless, Zero)
+);
+
+areaScalarField contact
+(
+    IOobject
+    (
+        "contact",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    aMesh,
+    dimensionedScalar("zero", dimless, Zero)
+);
+
+areaScalarField contactTime
+(
+    IOobject
+    (
+        "contactTime",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    aMesh,
+    dimensionedScalar("never", dimTime, -1)
+);
+
+// The sheet model picks the card's families it needs
+const membraneSheet::sheetModelType sheetModel =
+    membraneSheet::sheetModelNames.getOrDefault
+    (
+        "sheetModel",
+        membraneProperties,
+        membraneSheet::sheetModelType::hyperelastic
+    );
+
+membraneSheet sheet
+(
+    mesh,
+    aMesh,
+    membraneProperties,
+    sheetModel != membraneSheet::sheetModelType::viscous
+  ? &material.hyperelastic() : nullptr,
+    sheetModel != membraneSheet::sheetModelType::hyperelastic
+  ? &material.viscosity() : nullptr,
+    sheetRho,
+    sheetT,
+    sheetP,
+    h
+);
+
+// Heat on the sheet (optional sub-dictionary heat)
+autoPtr<sheetHeat> heatPtr;
+autoPtr<areaScalarField> TPtr, TplusPtr, TminusPtr, XPtr;
+
+if (membraneProperties.found("heat"))
+{
+    const dictionary& heatDict = membraneProperties.subDict("heat");
+
+    TPtr.reset
+    (
+        new areaScalarField
+        (
+            IOobject
+            (
+                "T",
+                runTime.timeName(),
+                mesh,
+                IOobject::MUST_READ,
+                IOobject::AUTO_WRITE
+            ),
+            aMesh
+        )
+    );
+
+    auto newField = [&](const word& name, const dimensionSet& dims)
+    {
+        return new areaScalarField
+        (
+            IOobject
+            (
+                name,
+                runTime.timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::AUTO_WRITE
+            ),
+            TPtr()*dimensionedScalar("one", dims/dimTemperature, 1)
+        );
+    };
+    TplusPtr.reset(newField("Tplus", dimTemperature));
+    TminusPtr.reset(newField("Tminus", dimTemperature));
+    XPtr.reset(newField("X", dimless));
+    XPtr().primitiveFieldRef() = 0;
+    XPtr().correctBoundaryConditions();
+
+    const bool crystallise =
+        heatDict.lookupOrDefault<bool>("crystallisation", false);
+
+    heatPtr.reset
+    (
+        new sheetHeat
+        (
+            heatDict,
+            material.thermal(),
+            crystallise ? &material.crystallisation() : nullptr,
+            sheetRho,
+            TPtr()
+        )
+    );
+    sheet.setFaceTemperature(heatPtr->meanT());
+}
+
+// Fibre orientation on the sheet (optional sub-dictionary
+// fibreOrientation): A evolves with the card's model in the velocity
+// gradient of each face
+autoPtr<areaSymmTensorField> APtr;
+const fibreOrientationModel* fibresPtr = nullptr;
+tensorField FOld;
+scalar fibreDeltaT = 0;
+scalar fibrePending = 0;
+
+if (membraneProperties.found("fibreOrientation"))
+{
+    const dictionary& fibreDict =
+        membraneProperties.subDict("fibreOrientation");
+    fibreDeltaT = formFlow::readNonNegativeCoeff(fibreDict, "deltaT", 0);
+
+    IOobject AHeader
+    (
+        "A",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    );
+
+    if (AHeader.typeHeaderOk<areaSymmTensorField>(true))
+    {
+        APtr.reset(new areaSymmTensorField(AHeader, aMesh));
+    }
+    else
+    {
+        const symmTensor A0
+        (
+            fibreDict.lookupOrDefault<symmTensor>
+            (
+                "A0",
+                symmTensor(1.0/3, 0, 0, 1.0/3, 0, 1.0/3)
+            )
+        );
+        Info<< "    A0 " << A0 << (fibreDict.found("A0") ? "" : " (default)")
+            << endl;
+
+        AHeader.readOpt() = IOobject::NO_READ;
+        APtr.reset
+        (
+            new areaSymmTensorField
+            (
+                AHeader,
+                aMesh,
+                dimensionedSymmTensor("A0", dimless, A0)
+            )
+        );
+    }
+
+    forAll(APtr(), facei)
+    {
+        if (mag(tr(APtr()[facei]) - 1) > 1e-6)
+        {
+            FatalIOErrorInFunction(fibreDict)
+                << "The orientation tensor A must have unit trace: face "
+                << facei << " has tr(A) = " << tr(APtr()[facei])
+                << " (entry A0 or field A)" << exit(FatalIOError);
+        }
+    }
+
+    fibresPtr = &material.fibreOrientation();
+    FOld = sheet.faceDeformationGradients();
+}
+
+if
+(
+    sheetModel == membraneSheet::sheetModelType::blend
+ && !(heatPtr.valid() && membraneProperties.subDict("heat")
+     .lookupOrDefault<bool>("crystallisation", false))
+)
+{
+    FatalIOErrorInFunction(membraneProperties)
+        << "sheetModel blend needs the crystallinity X of the sheet: "
+        << "give a heat sub-dictionary with crystallisation true"
+        << exit(FatalIOError);
+}
+
+//- Declared quasi-static: warn when E_kin > kineticLimit E_int
+const bool quasiStatic =
+    membraneProperties.lookupOrDefault<bool>("quasiStatic", false);
+const scalar kineticLimit =
+    formFlow::readPositiveCoeff(membraneProperties, "kineticLimit", 0.05);
+
+//- Steps between lines of membrane.dat and of the log
+const label monitorInterval =
+    membraneProperties.lookupOrDefault<label>("monitorInterval", 1);
+const label reportInterval =
+    membraneProperties.lookupOrDefault<label>("reportInterval", 1000);
+Info<< "    monitorInterval " << monitorInterval << nl
+    << "    reportInterval " << reportInterval << nl
+    << "    quasiStatic " << quasiStatic << endl;
+
+if (monitorInterval < 1 || reportInterval < 1)
+{
+    FatalIOErrorInFunction(membraneProperties)
+        << "Entries monitorInterval and reportInterval must be >= 1"
+        << exit(FatalIOError);
+}
+
+autoPtr<OFstream> monitorPtr;
+if (Pstream::master())
+{
+    const fileName dir
+    (
+        runTime.globalPath()/"postProcessing"/"membrane"/runTime.timeName()
+    );
+    mkDir(dir);
+    monitorPtr.reset(new OFstream(dir/"membrane.dat"));
+    monitorPtr().precision(10);
+    membraneSheet::writeMonitorHeader(monitorPtr());
+    sheet.writeMonitor(monitorPtr(), runTime.value(), 0);
+}
+
+auto monitor = [&]() -> Ostream& { return monitorPtr(); };
+
+label nSteps = 0;

@@ -1,0 +1,183 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Application
+    membraneFormingFoam
+
+Group
+    formFlowFoam solvers
+
+Description
+    Explicit dynamic finite-area membrane solver for thermoforming: a
+    hyperelastic sheet (constant/materialProperties, family hyperelastic)
+    clamped at its edge, loaded by a differential pressure vs time and
+    gravity, formed onto rigid tools (constant/triSurface) with perfect
+    stick, Coulomb or frictionless contact.  Central-difference
+    integration with a lumped mass and the stable step recomputed every
+    step (see Foam::membraneSheet).  Case dictionary
+    constant/membraneProperties; monitoring in
+    postProcessing/membrane/<startTime>/membrane.dat.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include <cmath>
+#include "faCFD.H"
+#include "OFstream.H"
+#include "polymerMaterial.H"
+#include "equationOfState.H"
+#include "hyperelasticLaw.H"
+#include "viscosityLaw.H"
+#include "coefficients.H"
+#include "membraneSheet.H"
+#include "sheetHeat.H"
+#include "thermalProperties.H"
+#include "crystallisationModel.H"
+#include "fibreOrientationModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Explicit finite-area membrane solver for thermoforming"
+    );
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createFaMesh.H"
+    #include "createFields.H"
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    const scalar tStart = runTime.value();
+    const scalar tEnd = runTime.endTime().value();
+    const scalar clockStart = runTime.elapsedClockTime();
+    bool overKineticLimit = false;
+
+    while (runTime.run())
+    {
+        const scalar t = runTime.value();
+        scalar dt = sheet.stableDeltaT();
+        if (t + dt > tEnd)
+        {
+            dt = max(tEnd - t, SMALL*dt);
+        }
+        runTime.setDeltaT(dt);
+        dt = runTime.deltaTValue();
+
+        ++runTime;
+
+        sheet.evolve(t, dt);
+        ++nSteps;
+
+        if (!std::isfinite(sheet.kineticEnergy()))
+        {
+            FatalErrorInFunction
+                << "The sheet diverged at time " << runTime.timeName()
+                << " s (step " << nSteps << "): reduce deltaTFactor in "
+                << membraneProperties.objectPath()
+                << exit(FatalError);
+        }
+
+        if (heatPtr.valid())
+        {
+            heatPtr->advance(dt, sheet, aMesh, TPtr());
+            sheet.setFaceTemperature(heatPtr->meanT());
+            if (sheetModel == membraneSheet::sheetModelType::blend)
+            {
+                sheet.setFaceCrystallinity(heatPtr->meanX());
+            }
+        }
+
+        #include "AEqn.H"
+
+        if (nSteps % monitorInterval == 0)
+        {
+            sheet.writeMonitor(monitor(), runTime.value(), dt);
+        }
+
+        #include "quasiStaticCheck.H"
+
+        if (nSteps % reportInterval == 0)
+        {
+            const scalar elapsed = runTime.elapsedClockTime() - clockStart;
+            const scalar done = (runTime.value() - tStart)/(tEnd - tStart);
+
+            Info<< "Time = " << runTime.timeName()
+                << "  deltaT = " << dt
+                << "  steps = " << nSteps
+                << "  pressure = " << sheet.pressure()
+                << "  max displacement = " << sheet.maxDisplacement()
+                << "  E_kin/E_int = "
+                << sheet.kineticEnergy()/max(sheet.internalEnergy(), VSMALL)
+                << "  ETA = " << elapsed*(1 - done)/max(done, SMALL) << " s"
+                << endl;
+        }
+
+        if (runTime.writeTime())
+        {
+            sheet.updateFields
+            (
+                h,
+                lambda1,
+                lambda2,
+                sigma1,
+                sigma2,
+                direction1,
+                contact,
+                contactTime
+            );
+            if (heatPtr.valid())
+            {
+                heatPtr->updateFields
+                (
+                    TPtr(),
+                    TplusPtr(),
+                    TminusPtr(),
+                    XPtr()
+                );
+            }
+            if (APtr.valid())
+            {
+                APtr().correctBoundaryConditions();
+            }
+            sheet.moveMesh(aMesh);
+            runTime.write();
+
+            Info<< "Time = " << runTime.timeName() << ": written, "
+                << nSteps << " steps, sheet volume "
+                << gSum(h.primitiveField()*aMesh.S().field()) << " m3"
+                << endl;
+        }
+    }
+
+    Info<< nl << nSteps << " steps, "
+        << nSteps*sheet.nElements()
+          /max(runTime.elapsedCpuTime(), SMALL)
+        << " element-steps per CPU second" << nl
+        << "ExecutionTime = " << runTime.elapsedCpuTime() << " s"
+        << "  ClockTime = " << runTime.elapsedClockTime() << " s"
+        << nl << endl;
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

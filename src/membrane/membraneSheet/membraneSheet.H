@@ -1,0 +1,609 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::membraneSheet
+
+Description
+    Large-deformation hyperelastic membrane on the points of a finite-area
+    mesh, integrated in time with the explicit central-difference scheme
+    and a lumped (diagonal) mass.
+
+    Nodes are the points of the faMesh patch (the mid-surface of the
+    sheet); every face is cut into constant-strain triangles: a triangle is
+    itself, a quad is cut along both diagonals (four triangles, weight 1/2
+    each, so that the element has no preferred diagonal), a polygon is fanned
+    from its first point.  Per triangle, with F the 3x2 deformation gradient
+    of the mid-surface in an orthonormal basis of the reference triangle,
+
+    \verbatim
+        C   = F^T F                   in-plane right Cauchy-Green tensor
+        S   = law.secondPK(C)         second Piola-Kirchhoff stress [Pa]
+        f_a = h0 A0 F S grad N_a      internal nodal forces [N]
+        h   = h0/sqrt(det C)          thickness (incompressible law) [m]
+    \endverbatim
+
+    The pressure p(t) acts on the deformed triangles along the faMesh face
+    normal, f_a = p A_vec/3 (p > 0 pushes the sheet along the normal);
+    gravity adds m_a g.  With wrinkling (default) the membrane carries no
+    compression (tension-field theory): where the smaller principal
+    stress would be negative, the stress is the uniaxial tension at the
+    natural width l2* (sigma2(l1, l2*) = 0, by bisection), and zero when
+    l1 <= 1 (slack); the relaxed energy W(l1, l2*) keeps the energy
+    balance.  A fraction wrinklingResidual (default 0.05) of the full
+    compressive state is kept, W = (1 - b) W_relaxed + b W, so that a
+    wrinkled triangle (no bending stiffness) cannot collapse in its plane.
+    Under volume control (entry volume instead of
+    pressure) the pressure of each step is the one that brings the
+    enclosed volume to its target V(t) at the end of the step, to first
+    order in the step (dV = sum_a A_a . dx_a), so that an inflation can be
+    followed past the pressure maximum.  Mass-proportional damping c [1/s]
+    adds -c m v.  The central-difference update (half-step velocities) is
+
+    \verbatim
+        v^(n+1/2) = [(1 - c dt_n/2) v^(n-1/2) + dt_n f^n/m]/(1 + c dt_n/2)
+        x^(n+1)   = x^n + dt^(n+1/2) v^(n+1/2)
+        dt        = alpha min_e (L_e/c_e)
+    \endverbatim
+
+    with dt_n = (dt^(n-1/2) + dt^(n+1/2))/2, L_e = 2 A_e/(longest edge) the
+    smallest height of the deformed triangle and c_e = sqrt(M_e/rho_e) the
+    in-plane wave speed (M_e see hyperelasticLaw).  Optional mass scaling
+    raises the density of the triangles whose initial stable step is below
+    a target step, and reports the added mass.
+
+    Energies: internal U = sum h0 A0 W(l1, l2) (exact for the hyperelastic
+    law), kinetic K, external work by the trapezoidal rule on the node
+    displacements, damping dissipation, and the contact work of the tools
+    (see rigidTool), so that W_ext = U + K + D + W_contact.
+
+    The enclosed volume is the volume swept by the sheet from its
+    reference position (exact for a sheet whose edge is clamped), positive
+    along the face normal.
+
+    Sheet models (entry sheetModel): hyperelastic (default), viscous (the
+    card's generalised Newtonian melt: plane-stress incompressible
+    sigma = 2 eta (d + tr(d) I), eta = eta(T, sqrt(2 D:D), pRef), S pulled
+    back with C) and blend (S = X S_hyperelastic + (1 - X) S_viscous with
+    the face's relative crystallinity X, the GMT form of seed 1).  The
+    viscous stress power is added to the dissipation; the stable step of a
+    triangle includes the viscous and mass damping,
+    dt = 2/(sqrt(omega^2 + (c_d/2)^2) + c_d/2), omega = 2 c/L,
+    c_d = 16 eta/(rho L^2) + c.
+
+    Rigid tools (see rigidTool) are applied after every position update:
+    a node that would end the step inside a tool is put back on its
+    surface and its velocity is corrected by the tool's contact law.
+
+SourceFiles
+    membraneSheet.C
+    membraneSheetIO.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef membraneSheet_H
+#define membraneSheet_H
+
+#include "fvMesh.H"
+#include "faMesh.H"
+#include "areaFields.H"
+#include "Function1.H"
+#include "FixedList.H"
+#include "vector2D.H"
+#include "symmTensor2D.H"
+#include "rigidTool.H"
+#include "Enum.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class hyperelasticLaw;
+class viscosityLaw;
+
+/*---------------------------------------------------------------------------*\
+                        Class membraneSheet Declaration
+\*---------------------------------------------------------------------------*/
+
+class membraneSheet
+{
+public:
+
+    // Public Data Types
+
+        //- Constitutive model of the sheet
+        enum class sheetModelType
+        {
+            hyperelastic,   //!< hyperelastic law of the card
+            viscous,        //!< generalised Newtonian melt of the card
+            blend           //!< X sigma_hyperelastic + (1 - X) sigma_melt
+        };
+
+        //- Names of the sheet models
+        static const Enum<sheetModelType> sheetModelNames;
+
+
+private:
+
+    // Private Data
+
+        //- The volume mesh of the sheet (one cell thick)
+        fvMesh& mesh_;
+
+        //- The finite-area mesh of the mid-surface
+        const faMesh& aMesh_;
+
+        //- The membraneProperties dictionary
+        const dictionary& dict_;
+
+        //- Constitutive model
+        const sheetModelType model_;
+
+        //- Hyperelastic law of the sheet (null for viscous)
+        const hyperelasticLaw* law_;
+
+        //- Melt viscosity (null for hyperelastic)
+        const viscosityLaw* viscosity_;
+
+        //- Density of the sheet [kg/m^3]
+        const scalar rho_;
+
+        //- Pressure of the viscosity law [Pa]
+        const scalar pRef_;
+
+        //- Time-step factor alpha [-]
+        scalar alpha_;
+
+        //- Largest time step [s]
+        scalar maxDeltaT_;
+
+        //- Mass-proportional damping coefficient c [1/s]
+        scalar damping_;
+
+        //- Tension-field (wrinkling) membrane: no compressive stress
+        bool wrinkling_;
+
+        //- Weight of the full (compressive) stress kept in a wrinkled or
+        //  slack triangle [-], so that it cannot collapse
+        scalar wrinklingResidual_;
+
+        //- Square of the smallest principal stretch before a triangle is
+        //  declared collapsed [-]
+        scalar minStretchSqr_;
+
+        //- Gravity [m/s^2]
+        vector g_;
+
+        //- Differential pressure vs time [Pa] (pressure control)
+        autoPtr<Function1<scalar>> pressure_;
+
+        //- Enclosed volume vs time [m^3] (volume control)
+        autoPtr<Function1<scalar>> volume_;
+
+        //- Optional stretch vs time of the clamped nodes about their
+        //  centroid [-] (a prescribed in-plane dilatation of the edge)
+        autoPtr<Function1<scalar>> clampedStretch_;
+
+        //- Centroid of the clamped nodes in the reference state [m]
+        point clampedCentre_;
+
+        //- Rigid tools
+        PtrList<rigidTool> tools_;
+
+
+        // Nodes (local points of the faMesh patch)
+
+            //- The mesh point across the sheet of each node
+            labelList oppositePoint_;
+
+            //- Reference positions [m]
+            pointField X0_;
+
+            //- Current positions [m]
+            pointField x_;
+
+            //- Half-step velocities [m/s]
+            vectorField v_;
+
+            //- Internal and external forces [N]
+            vectorField fInt_;
+            vectorField fExt_;
+
+            //- Nodal area vectors (a third of the adjacent triangles'
+            //  area vectors) [m^2]: the pressure load per unit pressure
+            //  and the gradient of the enclosed volume
+            vectorField nodeArea_;
+
+            //- Lumped masses [kg]
+            scalarField m_;
+
+            //- Clamped nodes
+            boolList clamped_;
+
+            //- Tool in contact with each node (-1: none)
+            labelList nodeTool_;
+
+            //- Node position relative to its tool while stuck [m]
+            vectorField stickPosition_;
+
+            //- Time of first contact of each node (-1: never) [s]
+            scalarField nodeContactTime_;
+
+            //- Outward tool normal at the contact point of each node
+            vectorField nodeContactNormal_;
+
+
+        // Triangles
+
+            //- Local point labels of each triangle
+            List<FixedList<label, 3>> triPoints_;
+
+            //- Face of each triangle
+            labelList triFace_;
+
+            //- Weight of each triangle in its face
+            scalarField triWeight_;
+
+            //- Reference area [m^2] (unweighted)
+            scalarField triA0_;
+
+            //- Reference thickness [m]
+            scalarField triH0_;
+
+            //- Density after mass scaling [kg/m^3]
+            scalarField triRho_;
+
+            //- Shape-function gradients in the reference basis [1/m]
+            List<FixedList<vector2D, 3>> triGrad_;
+
+            //- Current right Cauchy-Green tensor
+            List<symmTensor2D> triC_;
+
+            //- Current second Piola-Kirchhoff stress [Pa]
+            List<symmTensor2D> triS_;
+
+            //- Current (weighted) melt viscosity [Pa s]
+            scalarField triEta_;
+
+
+        // Faces
+
+            //- Temperature of every face [K] (viscosity)
+            scalarField faceT_;
+
+            //- Relative crystallinity of every face [-] (blend)
+            scalarField faceX_;
+
+            //- Reference in-plane basis and normal of every face
+            vectorField faceE1_;
+            vectorField faceE2_;
+            vectorField faceN_;
+
+
+        // Integrals
+
+            //- Current pressure [Pa]
+            scalar p_;
+
+            //- External work [J]
+            scalar externalWork_;
+
+            //- Internal (strain) energy [J]
+            scalar internalEnergy_;
+
+            //- Kinetic energy [J]
+            scalar kineticEnergy_;
+
+            //- Damping dissipation up to the last half step [J]
+            scalar dissipatedEnergy_;
+
+            //- Damping dissipation of the last half of the step [J]
+            scalar dissipationPending_;
+
+            //- Viscous stress power [W]
+            scalar viscousPower_;
+
+            //- Work done on the sheet by the tools' contact [J]
+            scalar contactWork_;
+
+            //- Enclosed volume [m^3]
+            scalar enclosedVolume_;
+
+            //- Volume term of the reference position [m^3]
+            scalar referenceVolume_;
+
+            //- Distance below which a node touches a tool [m]
+            scalar contactTolerance_;
+
+            //- Last half step [s]
+            scalar dtOld_;
+
+            //- Number of steps taken
+            label nSteps_;
+
+
+    // Private Member Functions
+
+        //- Find the mesh point across the sheet of every node
+        void findOppositePoints();
+
+        //- Mark the clamped nodes (patches and point zones)
+        void findClamped();
+
+        //- Cut the faces into triangles, set the reference geometry
+        void makeTriangles(const scalarField& h0);
+
+        //- Lumped masses, with optional mass scaling
+        void makeMasses();
+
+        //- Second Piola-Kirchhoff stress S [Pa] and strain energy W
+        //  [J/m^3] at C (face facei, for messages); with wrinkling the
+        //  relaxed (tension-field) state: no stress when slack, uniaxial
+        //  tension at the natural width when wrinkled
+        void stress
+        (
+            const symmTensor2D& C,
+            const label facei,
+            symmTensor2D& S,
+            scalar& W
+        ) const;
+
+        //- Viscous second Piola-Kirchhoff stress S [Pa] and viscosity
+        //  [Pa s] at C, the rate Edot = dC/dt/2 and the temperature T [K]
+        void viscousStress
+        (
+            const symmTensor2D& C,
+            const symmTensor2D& Edot,
+            const scalar T,
+            symmTensor2D& S,
+            scalar& eta
+        ) const;
+
+        //- Stable step [s] of triangle ti of smallest height L [m] at
+        //  the principal stretches l1, l2 and density rho [kg/m^3]
+        scalar elementDeltaT
+        (
+            const label ti,
+            const scalar L,
+            const scalar l1,
+            const scalar l2,
+            const scalar rho
+        ) const;
+
+        //- Internal and external forces, internal energy and enclosed
+        //  volume at the current positions and time t
+        void calcForces(const scalar t);
+
+        //- Is node i stuck to a perfectStick tool?
+        bool stuck(const label i) const;
+
+        //- Apply the tools to the new positions (t the new time, dt the
+        //  position step, dtn the velocity step, xOld the old positions)
+        void applyTools
+        (
+            const scalar t,
+            const scalar dt,
+            const scalar dtn,
+            const pointField& xOld
+        );
+
+        //- Current unit normal of every node (area weighted)
+        tmp<vectorField> nodeNormals() const;
+
+public:
+
+    //- Runtime type information
+    ClassName("membraneSheet");
+
+
+    // Constructors
+
+        //- Construct from the meshes, the membraneProperties dictionary,
+        //  the laws (null when the sheet model does not use them), the
+        //  density [kg/m^3], the initial temperature [K] and the pressure
+        //  of the viscosity [Pa], and the initial thickness [m]
+        membraneSheet
+        (
+            fvMesh& mesh,
+            const faMesh& aMesh,
+            const dictionary& dict,
+            const hyperelasticLaw* law,
+            const viscosityLaw* viscosity,
+            const scalar rho,
+            const scalar T,
+            const scalar pRef,
+            const areaScalarField& h0
+        );
+
+        //- No copy construct
+        membraneSheet(const membraneSheet&) = delete;
+
+        //- No copy assignment
+        void operator=(const membraneSheet&) = delete;
+
+
+    //- Destructor
+    ~membraneSheet() = default;
+
+
+    // Member Functions
+
+        // Access
+
+            //- Current node positions [m]
+            const pointField& points() const
+            {
+                return x_;
+            }
+
+            //- Reference node positions [m]
+            const pointField& referencePoints() const
+            {
+                return X0_;
+            }
+
+            //- Tool in contact with each node (-1: none)
+            const labelList& nodeTool() const
+            {
+                return nodeTool_;
+            }
+
+            //- The tools
+            const PtrList<rigidTool>& tools() const
+            {
+                return tools_;
+            }
+
+            //- Number of faces (membrane elements)
+            label nElements() const
+            {
+                return aMesh_.nFaces();
+            }
+
+            //- Current pressure [Pa]
+            scalar pressure() const
+            {
+                return p_;
+            }
+
+            //- External work [J]
+            scalar externalWork() const
+            {
+                return externalWork_;
+            }
+
+            //- Internal energy [J]
+            scalar internalEnergy() const
+            {
+                return internalEnergy_;
+            }
+
+            //- Kinetic energy [J]
+            scalar kineticEnergy() const
+            {
+                return kineticEnergy_;
+            }
+
+            //- Damping dissipation [J]
+            scalar dissipatedEnergy() const
+            {
+                return dissipatedEnergy_ + dissipationPending_;
+            }
+
+            //- Work of the contact forces [J]
+            scalar contactWork() const
+            {
+                return contactWork_;
+            }
+
+            //- Enclosed volume [m^3]
+            scalar enclosedVolume() const
+            {
+                return enclosedVolume_;
+            }
+
+            //- Largest displacement of a node [m]
+            scalar maxDisplacement() const;
+
+            //- Fraction of the sheet area in contact with a tool [-]
+            scalar contactFraction() const;
+
+            //- Contact fraction of every face (nodes in contact/nodes)
+            tmp<scalarField> faceContact() const;
+
+            //- Current thickness of every face [m]
+            tmp<scalarField> faceThickness() const;
+
+            //- 3D deformation gradient of every face [-], reference to
+            //  current, global axes: F = g1 E1 + g2 E2 + l3 n N, with
+            //  g1, g2 the face averages of the deformed tangents, E1, E2,
+            //  N the reference basis, n the current normal and
+            //  l3 = 1/|g1 x g2| (incompressible, det F = 1)
+            tmp<tensorField> faceDeformationGradients() const;
+
+            //- Contact heat transfer of every face on its two sides, +n
+            //  (the faMesh normal side) and -n: the fraction of the
+            //  face's nodes touching a tool on that side [-], the
+            //  heat-transfer coefficient times that fraction
+            //  [W/(m^2 K)] and the (coefficient weighted) tool
+            //  temperature [K]
+            void faceContactHeat
+            (
+                scalarField& fPlus,
+                scalarField& hPlus,
+                scalarField& TPlus,
+                scalarField& fMinus,
+                scalarField& hMinus,
+                scalarField& TMinus
+            ) const;
+
+
+        // Evolution
+
+            //- Set the temperature of every face [K] (melt viscosity)
+            void setFaceTemperature(const scalarField& T);
+
+            //- Set the relative crystallinity of every face [-] (blend)
+            void setFaceCrystallinity(const scalarField& X);
+
+            //- Stable time step alpha min(L_e/c_e) [s]
+            scalar stableDeltaT() const;
+
+            //- Advance the sheet from t to t + dt
+            void evolve(const scalar t, const scalar dt);
+
+
+        // Output
+
+            //- Set the area fields: thickness h [m], principal stretches
+            //  lambda1 >= lambda2 [-], principal Cauchy stresses sigma1,
+            //  sigma2 [Pa], first principal direction (unit, deformed),
+            //  contact fraction [-] and time of first contact [s] (-1:
+            //  never)
+            void updateFields
+            (
+                areaScalarField& h,
+                areaScalarField& lambda1,
+                areaScalarField& lambda2,
+                areaScalarField& sigma1,
+                areaScalarField& sigma2,
+                areaVectorField& direction1,
+                areaScalarField& contact,
+                areaScalarField& contactTime
+            ) const;
+
+            //- Move the volume mesh (mid-surface on the faMesh patch, the
+            //  other side at x - n h) and the faMesh
+            void moveMesh(faMesh& aMesh);
+
+            //- Write the column names of membrane.dat
+            static void writeMonitorHeader(Ostream& os);
+
+            //- Write a line of membrane.dat
+            void writeMonitor(Ostream& os, const scalar t, const scalar dt)
+                const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

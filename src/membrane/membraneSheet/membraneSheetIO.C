@@ -1,0 +1,192 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "membraneSheet.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::membraneSheet::updateFields
+(
+    areaScalarField& h,
+    areaScalarField& lambda1,
+    areaScalarField& lambda2,
+    areaScalarField& sigma1,
+    areaScalarField& sigma2,
+    areaVectorField& direction1,
+    areaScalarField& contact,
+    areaScalarField& contactTime
+) const
+{
+    const faceList& faces = aMesh_.patch().localFaces();
+    const label nFaces = faces.size();
+
+    // Face averages of C and of the tangent vectors F e1, F e2 (all the
+    // triangles of a face share the face's reference basis)
+    List<symmTensor2D> C(nFaces, symmTensor2D(Zero));
+    List<symmTensor2D> S(nFaces, symmTensor2D(Zero));
+    vectorField g1(nFaces, Zero);
+    vectorField g2(nFaces, Zero);
+    scalarField w(nFaces, 0);
+
+    forAll(triPoints_, ti)
+    {
+        const FixedList<label, 3>& tp = triPoints_[ti];
+        const FixedList<vector2D, 3>& G = triGrad_[ti];
+        const label facei = triFace_[ti];
+        const scalar wt = triWeight_[ti]*triA0_[ti];
+
+        C[facei] += wt*triC_[ti];
+        S[facei] += wt*triS_[ti];
+        forAll(tp, a)
+        {
+            g1[facei] += wt*G[a].x()*x_[tp[a]];
+            g2[facei] += wt*G[a].y()*x_[tp[a]];
+        }
+        w[facei] += wt;
+    }
+
+    h.primitiveFieldRef() = faceThickness();
+
+    scalarField& l1 = lambda1.primitiveFieldRef();
+    scalarField& l2 = lambda2.primitiveFieldRef();
+    vectorField& d1 = direction1.primitiveFieldRef();
+
+    forAll(C, facei)
+    {
+        const symmTensor2D Cf(C[facei]/w[facei]);
+        const scalar m = 0.5*(Cf.xx() + Cf.yy());
+        const scalar hd = 0.5*(Cf.xx() - Cf.yy());
+        const scalar r = Foam::sqrt(sqr(hd) + sqr(Cf.xy()));
+        l1[facei] = Foam::sqrt(m + r);
+        l2[facei] = Foam::sqrt(max(m - r, VSMALL));
+
+        // Principal Cauchy stresses: the eigenvalues of S C (those of
+        // F S F^T, J = 1), sorted
+        const symmTensor2D Sf(S[facei]/w[facei]);
+        const scalar a11 = Sf.xx()*Cf.xx() + Sf.xy()*Cf.xy();
+        const scalar a12 = Sf.xx()*Cf.xy() + Sf.xy()*Cf.yy();
+        const scalar a21 = Sf.xy()*Cf.xx() + Sf.yy()*Cf.xy();
+        const scalar a22 = Sf.xy()*Cf.xy() + Sf.yy()*Cf.yy();
+        const scalar ma = 0.5*(a11 + a22);
+        const scalar ra =
+            Foam::sqrt(max(sqr(0.5*(a11 - a22)) + a12*a21, 0));
+        sigma1.primitiveFieldRef()[facei] = ma + ra;
+        sigma2.primitiveFieldRef()[facei] = ma - ra;
+
+        const scalar theta = 0.5*Foam::atan2(Cf.xy(), hd);
+        const vector d
+        (
+            (g1[facei]*Foam::cos(theta) + g2[facei]*Foam::sin(theta))
+           /w[facei]
+        );
+        d1[facei] = d/max(mag(d), VSMALL);
+    }
+
+    contact.primitiveFieldRef() = faceContact();
+
+    scalarField& tc = contactTime.primitiveFieldRef();
+    forAll(faces, facei)
+    {
+        scalar tFirst = -1;
+        for (const label a : faces[facei])
+        {
+            const scalar ta = nodeContactTime_[a];
+            if (ta >= 0 && (tFirst < 0 || ta < tFirst))
+            {
+                tFirst = ta;
+            }
+        }
+        tc[facei] = tFirst;
+    }
+
+    h.correctBoundaryConditions();
+    lambda1.correctBoundaryConditions();
+    lambda2.correctBoundaryConditions();
+    sigma1.correctBoundaryConditions();
+    sigma2.correctBoundaryConditions();
+    direction1.correctBoundaryConditions();
+    contact.correctBoundaryConditions();
+    contactTime.correctBoundaryConditions();
+}
+
+
+void Foam::membraneSheet::moveMesh(faMesh& aMesh)
+{
+    const labelList& meshPoints = aMesh_.patch().meshPoints();
+    const vectorField n(nodeNormals());
+
+    // Thickness at the nodes, area weighted
+    const scalarField hFace(faceThickness());
+    scalarField hNode(x_.size(), 0);
+    scalarField wNode(x_.size(), 0);
+    forAll(triPoints_, ti)
+    {
+        const scalar wt =
+            triWeight_[ti]*triA0_[ti]
+           *Foam::sqrt(max(det(triC_[ti]), VSMALL));
+        for (const label a : triPoints_[ti])
+        {
+            hNode[a] += wt*hFace[triFace_[ti]];
+            wNode[a] += wt;
+        }
+    }
+    hNode /= wNode;
+
+    pointField newPoints(mesh_.points());
+    forAll(meshPoints, i)
+    {
+        newPoints[meshPoints[i]] = x_[i];
+        newPoints[oppositePoint_[i]] = x_[i] - hNode[i]*n[i];
+    }
+
+    mesh_.movePoints(newPoints);
+    aMesh.movePoints();
+}
+
+
+void Foam::membraneSheet::writeMonitorHeader(Ostream& os)
+{
+    os  << "# time [s], deltaT [s], min h [m], max h [m], "
+        << "contact fraction [-], kinetic energy [J], external work [J], "
+        << "internal energy [J], enclosed volume [m3], pressure [Pa], "
+        << "dissipated energy [J], contact work [J], max displacement [m]"
+        << nl
+        << "# time deltaT minH maxH contactFraction kineticEnergy "
+        << "externalWork internalEnergy enclosedVolume pressure "
+        << "dissipatedEnergy contactWork maxDisplacement" << endl;
+}
+
+
+void Foam::membraneSheet::writeMonitor
+(
+    Ostream& os,
+    const scalar t,
+    const scalar dt
+) const
+{
+    const scalarField h(faceThickness());
+
+    os  << t << tab << dt << tab << min(h) << tab << max(h) << tab
+        << contactFraction() << tab << kineticEnergy() << tab
+        << externalWork() << tab << internalEnergy() << tab
+        << enclosedVolume() << tab << pressure() << tab
+        << dissipatedEnergy() << tab << contactWork() << tab
+        << maxDisplacement() << endl;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,214 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::rigidTool
+
+Description
+    A rigid forming tool (mould, plug, press die) from a triangulated
+    surface constant/triSurface/<file>, fixed or moving with a rigid
+    translation d(t) (any Function1<vector>, e.g. a table), with the
+    contact law of the sheet on it.
+
+    The surface normals must point out of the tool, towards the sheet (the
+    usual outward orientation of a closed STL; for an open surface, the
+    side facing the sheet).  A point x within searchDistance of the
+    surface is inside the tool when (x - x_s).n < 0, with x_s the nearest
+    surface point and n the normal of its triangle.
+
+    Contact laws (entry contactLaw), applied by membraneSheet to a node
+    that ends a step inside (or on) a tool:
+    - perfectStick: a node that touches the tool stays on it (seed 2
+      eqs. 17-18) and moves with it;
+    - Coulomb: its normal velocity into the tool is removed and its
+      tangential velocity relative to the tool reduced by mu |v_n| (the
+      friction impulse bounded by mu times the normal contact impulse,
+      eq. 19); it sticks when |v_t| <= mu |v_n|;
+    - frictionless: as Coulomb with mu = 0.
+    The position is then made consistent with the corrected velocity,
+    x = x_old + dt v, and put on the tool's tangent plane if still inside.
+    On the rim of an open surface (nearest point on a boundary edge) a
+    point is beside the tool, not in contact; at interior edges and
+    vertices the side comes from triSurfaceTools::surfaceSide and the
+    normal is along the line to the nearest point.
+
+    \verbatim
+    tools
+    {
+        mould
+        {
+            file            mould.stl;      // in constant/triSurface
+            contactLaw      Coulomb;        // perfectStick|Coulomb|frictionless
+            mu              0.3;            // Coulomb only [-]
+            searchDistance  0.01;           // [m], default 0.1 x box size
+            displacement    table ((0 (0 0 0)) (1 (0 0 0.05)));  // [m]
+            heatTransferCoeff 1000;         // [W/(m^2 K)], default 0
+            T               423.15;         // tool temperature [K]
+        }
+    }
+    \endverbatim
+
+SourceFiles
+    rigidTool.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef rigidTool_H
+#define rigidTool_H
+
+#include "triSurface.H"
+#include "triSurfaceSearch.H"
+#include "Function1.H"
+#include "Enum.H"
+#include "Time.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class rigidTool Declaration
+\*---------------------------------------------------------------------------*/
+
+class rigidTool
+{
+public:
+
+    // Public Data Types
+
+        //- Contact laws
+        enum class contactLaw
+        {
+            perfectStick,
+            Coulomb,
+            frictionless
+        };
+
+        //- Names of the contact laws
+        static const Enum<contactLaw> contactLawNames;
+
+
+private:
+
+    // Private Data
+
+        //- Name of the tool (its sub-dictionary of tools)
+        word name_;
+
+        //- The surface, in its initial position
+        triSurface surface_;
+
+        //- Search engine on the surface
+        triSurfaceSearch search_;
+
+        //- Rigid displacement vs time [m]; null: fixed tool
+        autoPtr<Function1<vector>> displacement_;
+
+        //- Contact law
+        contactLaw law_;
+
+        //- Coulomb friction coefficient [-]
+        scalar mu_;
+
+        //- Largest distance searched for contact [m]
+        scalar searchDistance_;
+
+        //- Heat-transfer coefficient of the contact [W/(m^2 K)]
+        scalar heatTransferCoeff_;
+
+        //- Tool temperature [K]
+        scalar T_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the tool's name and sub-dictionary
+        rigidTool
+        (
+            const word& name,
+            const dictionary& dict,
+            const Time& runTime
+        );
+
+        //- No copy construct
+        rigidTool(const rigidTool&) = delete;
+
+        //- No copy assignment
+        void operator=(const rigidTool&) = delete;
+
+
+    // Member Functions
+
+        //- Name
+        const word& name() const
+        {
+            return name_;
+        }
+
+        //- Contact law
+        contactLaw law() const
+        {
+            return law_;
+        }
+
+        //- Coulomb friction coefficient [-] (0 when frictionless)
+        scalar mu() const
+        {
+            return mu_;
+        }
+
+        //- Heat-transfer coefficient of the contact [W/(m^2 K)]
+        scalar heatTransferCoeff() const
+        {
+            return heatTransferCoeff_;
+        }
+
+        //- Tool temperature [K]
+        scalar T() const
+        {
+            return T_;
+        }
+
+        //- Rigid displacement at time t [m]
+        vector displacement(const scalar t) const;
+
+        //- Nearest surface point xs and its outward unit normal n of the
+        //  tool at time t, for x within searchDistance; false otherwise
+        bool nearest
+        (
+            const point& x,
+            const scalar t,
+            point& xs,
+            vector& n
+        ) const;
+
+        //- Is x deeper than tol inside the tool at time t (within
+        //  searchDistance)?
+        bool inside(const point& x, const scalar t, const scalar tol) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
