@@ -46,6 +46,7 @@ Description
 #include "thermalProperties.H"
 #include "crystallisationModel.H"
 #include "fibreOrientationModel.H"
+#include "formingSheet.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -158,6 +159,7 @@ int main(int argc, char *argv[])
             }
             sheet.moveMesh(aMesh);
             runTime.write();
+            #include "writeSheet.H"
 
             Info<< "Time = " << runTime.timeName() << ": written, "
                 << nSteps << " steps, sheet volume "

@@ -294,6 +294,74 @@ Foam::tmp<Foam::scalarField> Foam::sheetHeat::meanX() const
 }
 
 
+Foam::tmp<Foam::scalarField> Foam::sheetHeat::meanTheta() const
+{
+    const label N = nLayers_;
+    tmp<scalarField> ttheta(new scalarField(Tplus_.size(), 0));
+    scalarField& theta = ttheta.ref();
+    forAll(theta, facei)
+    {
+        for (label j = 0; j < N; ++j)
+        {
+            theta[facei] += theta_[facei*N + j]/N;
+        }
+    }
+    return ttheta;
+}
+
+
+Foam::List<Foam::scalarField> Foam::sheetHeat::thicknessProfile
+(
+    const label nPoints
+) const
+{
+    const label N = nLayers_;
+    const label nFaces = Tplus_.size();
+
+    List<scalarField> profile(max(nPoints, 2), scalarField(nFaces));
+
+    // Layer j is centred at s = (j + 1/2)/N from the +n surface; with
+    // z = 1 - s measured from the -n surface, knots at z = 0, the N layer
+    // centres (in increasing z: j = N-1 .. 0), and z = 1.
+    forAll(profile, k)
+    {
+        const scalar z = scalar(k)/(profile.size() - 1);
+
+        forAll(profile[k], facei)
+        {
+            const scalar* Tf = &T_[facei*N];
+
+            // Position in the layer-centre index space: c = N z - 1/2,
+            // layer centre j sits at c = N - 1 - j
+            const scalar c = N*z - 0.5;
+
+            scalar T;
+            if (c <= 0)
+            {
+                // Between the -n surface (c = -1/2) and layer N - 1
+                T =
+                    Tminus_[facei]
+                  + (c + 0.5)/0.5*(Tf[N - 1] - Tminus_[facei]);
+            }
+            else if (c >= N - 1)
+            {
+                // Between layer 0 and the +n surface (c = N - 1/2)
+                T = Tf[0] + (c - (N - 1))/0.5*(Tplus_[facei] - Tf[0]);
+            }
+            else
+            {
+                const label i = label(c);
+                const scalar w = c - i;
+                T = (1 - w)*Tf[N - 1 - i] + w*Tf[N - 2 - i];
+            }
+            profile[k][facei] = T;
+        }
+    }
+
+    return profile;
+}
+
+
 void Foam::sheetHeat::updateFields
 (
     areaScalarField& T,

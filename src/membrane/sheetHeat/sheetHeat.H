@@ -179,6 +179,21 @@ public:
         //  crystallisation)
         tmp<scalarField> meanX() const;
 
+        //- Mean Nakamura integral of every face [-]
+        tmp<scalarField> meanTheta() const;
+
+        //- Temperatures [K] at nPoints equally spaced points across the
+        //  thickness, from the -n surface to the +n surface, indexed
+        //  [point][face]: the sheet file's Tlayers.  Piecewise linear
+        //  through the layer centres and the two surface temperatures.
+        List<scalarField> thicknessProfile(const label nPoints) const;
+
+        //- Number of layers [-]
+        label nLayers() const
+        {
+            return nLayers_;
+        }
+
         //- Set the fields: mean T, surface temperatures Tplus, Tminus [K],
         //  mean relative crystallinity X [-]
         void updateFields
