@@ -1,0 +1,91 @@
+// Stop a run that goes unbounded: restore the last good time step, write
+// it, and name the field that failed
+{
+    word failedField;
+    string reason;
+
+    const auto finite = [](const scalar v)
+    {
+        return std::isfinite(v);
+    };
+
+    const scalar alphaMin = gMin(alpha1.primitiveField());
+    const scalar alphaMax = gMax(alpha1.primitiveField());
+    const scalar pMinNow = gMin(p.primitiveField());
+    const scalar pMaxNow = gMax(p.primitiveField());
+    const scalar UMaxNow = gMax(mag(U.primitiveField())());
+    const scalar TMinNow = gMin(T.primitiveField());
+    const scalar TMaxNow = gMax(T.primitiveField());
+
+    if
+    (
+        !finite(alphaMin) || !finite(alphaMax)
+     || alphaMin < -alphaTolerance || alphaMax > 1 + alphaTolerance
+    )
+    {
+        failedField = alpha1.name();
+        reason = "outside [0, 1] by more than alphaTolerance";
+    }
+    else if (!finite(pMinNow) || !finite(pMaxNow) || pMaxNow <= 0)
+    {
+        failedField = p.name();
+        reason = "not finite";
+    }
+    else if (!finite(UMaxNow) || UMaxNow > UmaxAccept)
+    {
+        failedField = U.name();
+        reason = "not finite or above Umax";
+    }
+    else if
+    (
+        !finite(TMinNow) || !finite(TMaxNow)
+     || TMinNow < TminAccept || TMaxNow > TmaxAccept
+    )
+    {
+        failedField = T.name();
+        reason = "not finite or outside [Tmin, Tmax]";
+    }
+    else if (crystallisation && !finite(gMax(thetaPtr().primitiveField())))
+    {
+        failedField = thetaPtr().name();
+        reason = "not finite";
+    }
+
+    if (!failedField.empty())
+    {
+        // Back to the last good state
+        alpha1 == alpha1.oldTime();
+        p == p.oldTime();
+        U == U.oldTime();
+        if (thermal)
+        {
+            T == T.oldTime();
+        }
+        if (crystallisation)
+        {
+            thetaPtr() == thetaPtr().oldTime();
+        }
+        if (fibreOrientation)
+        {
+            APtr() == APtr().oldTime();
+        }
+
+        const scalar tFailed = runTime.value();
+        runTime.setTime
+        (
+            runTime.value() - runTime.deltaTValue(),
+            runTime.timeIndex() - 1
+        );
+        mesh.movePoints(pointsOld);
+        runTime.writeNow();
+
+        FatalErrorInFunction
+            << "Field " << failedField << " went unbounded at t = "
+            << tFailed << " s (" << reason.c_str() << "; alpha.melt in ["
+            << alphaMin << ", " << alphaMax << "], p in [" << pMinNow
+            << ", " << pMaxNow << "] Pa, max |U| " << UMaxNow
+            << " m/s, T in [" << TMinNow << ", " << TMaxNow << "] K)."
+            << nl << "The last good time " << runTime.timeName()
+            << " has been written." << exit(FatalError);
+    }
+}

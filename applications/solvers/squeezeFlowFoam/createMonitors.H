@@ -1,0 +1,53 @@
+// Monitors written every step to postProcessing/<name>/<startTime>/
+// <name>.dat, one commented header line naming the columns (master only)
+autoPtr<OFstream> fillFractionFile;
+autoPtr<OFstream> meltMassFile;
+autoPtr<OFstream> fieldExtremaFile;
+autoPtr<OFstream> energyFile;
+
+// Energy bookkeeping [J]: heat from the tools, heat of the sources
+// (latent, viscous), enthalpy leaving through the vents
+scalar latentAndViscousPower = 0;
+scalar heatFromTools = 0;
+scalar sourceHeat = 0;
+scalar ventEnthalpyOutflow = 0;
+
+if (Pstream::master())
+{
+    const auto openMonitor =
+        [&](autoPtr<OFstream>& file, const word& name, const string& header)
+        {
+            const fileName dir
+            (
+                runTime.globalPath()/"postProcessing"/name
+               /runTime.timeName()
+            );
+            mkDir(dir);
+            file.reset(new OFstream(dir/(name + ".dat")));
+            file().precision(12);
+            file() << "# " << header.c_str() << endl;
+        };
+
+    openMonitor
+    (
+        fillFractionFile,
+        "fillFraction",
+        "time fillFraction meltVolume cavityVolume"
+    );
+    openMonitor(meltMassFile, "meltMass", "time meltMass");
+    openMonitor
+    (
+        fieldExtremaFile,
+        "fieldExtrema",
+        "time minT maxT minX maxX maxEigenvalueA"
+    );
+    if (thermal)
+    {
+        openMonitor
+        (
+            energyFile,
+            "energy",
+            "time enthalpy heatFromTools sourceHeat ventEnthalpyOutflow"
+        );
+    }
+}

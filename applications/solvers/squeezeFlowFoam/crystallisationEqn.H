@@ -1,0 +1,71 @@
+// Crystallisation: the Nakamura integral theta travels with the material
+// (implicit upwind transport: a convex combination of neighbours, so
+// theta >= 0 at any Courant number), then grows in the melt by
+// int K(T) dt over the step; X = 1 - exp(-theta^n) is in [0, 1]
+if (crystallisation)
+{
+    volScalarField& theta = thetaPtr();
+
+    // Space conservation of the moving mesh: d(V)/dt / V
+    volScalarField::Internal dVdtByV
+    (
+        IOobject("dVdtByV", runTime.timeName(), mesh),
+        mesh,
+        dimensionedScalar(inv(dimTime), Zero)
+    );
+    if (mesh.moving())
+    {
+        dVdtByV.field() =
+            (1.0 - mesh.V0().field()/mesh.V().field())
+           /runTime.deltaTValue();
+    }
+
+    fv::gaussConvectionScheme<scalar> upwindConvection
+    (
+        mesh,
+        phi,
+        tmp<surfaceInterpolationScheme<scalar>>
+        (
+            new upwind<scalar>(mesh, phi)
+        )
+    );
+
+    fvScalarMatrix thetaEqn
+    (
+        fvm::ddt(theta)
+      + upwindConvection.fvmDiv(phi, theta)
+      - fvm::Sp(fvc::div(phi)() + dVdtByV, theta)
+    );
+
+    thetaEqn.solve();
+
+    const scalar deltaT = runTime.deltaTValue();
+    const scalar rDeltaT = 1.0/deltaT;
+
+    forAll(theta, celli)
+    {
+        const scalar a1 = min(max(alpha1[celli], scalar(0)), scalar(1));
+        const scalar T0 = thermal ? T.oldTime()[celli] : T[celli];
+        const scalar T1 = T[celli];
+
+        theta[celli] = max(theta[celli], scalar(0))
+          + a1*crystPtr->thetaIncrement(T0, T1, deltaT, (T0 - T1)*rDeltaT);
+
+        X[celli] = crystPtr->X(theta[celli]);
+    }
+
+    theta.correctBoundaryConditions();
+
+    forAll(X.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& thetap = theta.boundaryField()[patchi];
+        fvPatchScalarField& Xp = X.boundaryFieldRef()[patchi];
+        forAll(Xp, facei)
+        {
+            Xp[facei] = crystPtr->X(max(thetap[facei], scalar(0)));
+        }
+    }
+
+    Info<< "min/max(X) = " << gMin(X.primitiveField()) << ", "
+        << gMax(X.primitiveField()) << endl;
+}

@@ -1,0 +1,143 @@
+// Pressure: the compressible continuity of the two phases,
+//     div(U) = -(alpha1/rho1 Drho1/Dt + alpha2/rho2 Drho2/Dt),
+// each D rho_i/Dt split into its explicit change and the implicit part
+// psi_i dp/dt of the pressure update (the phase compressibilities)
+{
+    p.storePrevIter();
+
+    volScalarField rAU("rAU", 1.0/UEqn.A());
+
+    // Face value of 1/A by harmonic interpolation: across the interface
+    // (a viscosity ratio up to 1e12) the melt side governs the face flux
+    surfaceScalarField rAUf("rAUf", 1.0/fvc::interpolate(UEqn.A()));
+
+    volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
+
+    // Absolute flux (the mesh motion enters through the phase terms,
+    // which use the relative flux phi)
+    surfaceScalarField phiHbyA("phiHbyA", fvc::flux(HbyA));
+
+    // SIMPLEC (PIMPLE consistent yes): for creeping flow, where the
+    // viscous neighbour coefficients dominate A, the pressure operator
+    // uses 1/(A - H1) instead of 1/A; A - H1 is kept above a small fraction
+    // of A (pressureCouplingFloor) so that it stays positive
+    volScalarField rAtU("rAtU", rAU);
+    surfaceScalarField rAtUf("rAtUf", rAUf);
+
+    if (pimple.consistent())
+    {
+        const volScalarField AtU
+        (
+            max(UEqn.A() - UEqn.H1(), pressureCouplingFloor*UEqn.A())
+        );
+        rAtU = 1.0/AtU;
+        rAtUf = 1.0/fvc::interpolate(AtU);
+
+        phiHbyA += (rAtUf - rAUf)*fvc::snGrad(p)*mesh.magSf();
+        HbyA -=
+            (rAU - rAtU)*fvc::reconstruct(fvc::snGrad(p)*mesh.magSf());
+    }
+
+    const dimensionedScalar rDeltaT(1.0/runTime.deltaT());
+    const volScalarField divPhi(fvc::div(phi));
+
+    tmp<fvScalarMatrix> pEqnComp1;
+    if (!meltIncompressible)
+    {
+        pEqnComp1 =
+            (
+                (alpha1/rho1)
+               *(
+                    (rho1 - rho1.oldTime())*rDeltaT
+                  + fvc::div(phi, rho1, "div(phi,rho)") - divPhi*rho1
+                )
+            )
+          + (alpha1*psi1/rho1)*correction(fvm::ddt(p));
+    }
+
+    // The air is compressible only where it is free of melt: in an
+    // interface cell the VoF mixture would compress its air share at the
+    // melt pressure, which the real interface never does
+    const volScalarField alpha2c
+    (
+        alpha2*pos0(airCompressibilityAlpha - alpha1)
+    );
+
+    tmp<fvScalarMatrix> pEqnComp2
+    (
+        (
+            (alpha2c/rho2)
+           *(
+                (rho2 - rho2.oldTime())*rDeltaT
+              + fvc::div(phi, rho2, "div(phi,rho)") - divPhi*rho2
+            )
+        )
+      + (alpha2c*psi2/rho2)*correction(fvm::ddt(p))
+    );
+
+    while (pimple.correctNonOrthogonal())
+    {
+        fvScalarMatrix pEqnIncomp
+        (
+            fvc::div(phiHbyA)
+          - fvm::laplacian(rAtUf, p)
+        );
+
+        if (pEqnComp1.valid())
+        {
+            solve
+            (
+                pEqnComp1() + pEqnComp2() + pEqnIncomp,
+                mesh.solver(p.select(pimple.finalInnerIter()))
+            );
+        }
+        else
+        {
+            solve
+            (
+                pEqnComp2() + pEqnIncomp,
+                mesh.solver(p.select(pimple.finalInnerIter()))
+            );
+        }
+
+        if (pimple.finalNonOrthogonalIter())
+        {
+            // Source of the interface dilatation in the alpha equation
+            if (pEqnComp1.valid())
+            {
+                dgdt =
+                    alpha1*(pEqnComp2 & p)
+                  - alpha2*(pEqnComp1 & p);
+            }
+            else
+            {
+                dgdt = alpha1*(pEqnComp2 & p);
+            }
+
+            // Velocity from the face-flux correction itself: with the
+            // harmonic face coefficients an air cell next to the
+            // high-pressure melt gets the small flux the melt side allows,
+            // not its own 1/A times the steep pressure gradient
+            const surfaceScalarField phiCorr(pEqnIncomp.flux());
+            phi = phiHbyA + phiCorr;
+            U = HbyA + fvc::reconstruct(phiCorr);
+            U.correctBoundaryConditions();
+        }
+    }
+
+    // Under-relaxation of the outer (SIMPLE) iterations: fvSolution
+    // relaxationFactors fields p (the flux above is the unrelaxed one)
+    p.relax();
+
+    if (debugPressure)
+    {
+        Info<< "p in [" << gMin(p.primitiveField()) << ", "
+            << gMax(p.primitiveField()) << "] Pa, |U| max "
+            << gMax(mag(U.primitiveField())()) << " m/s" << endl;
+    }
+
+    // Flux relative to the moving mesh for the transport equations
+    fvc::makeRelative(phi, U);
+
+    #include "updateThermo.H"
+}

@@ -1,0 +1,142 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Application
+    squeezeFlowFoam
+
+Group
+    grpFormFlowSolvers
+
+Description
+    Squeeze flow of a polymer melt (a glass-mat thermoplastic charge) in a
+    closing press: two compressible phases, melt and air, with a VoF
+    interface (alpha.melt, MULES with interface compression).
+
+    - melt density from the material card's equationOfState (Tait,
+      rhoConst, ...), air a perfect gas; the pressure equation carries the
+      compressibility of both;
+    - melt viscosity from the card's viscosity law eta(T, shear rate, p),
+      blended with the crystallinity X towards a solid viscosity; momentum
+      implicit in viscosity;
+    - optional energy equation (conduction, latent heat, viscous heating),
+      crystallisation (Nakamura integral theta, X = 1 - exp(-theta^n)) and
+      fibre orientation A (Jeffery/Folgar-Tucker with the card's closure);
+    - the press (constant/pressProperties, libformFlowPress) moves the
+      upper tool and compresses the mesh, switching to force control at
+      maxForce.
+
+    Case dictionaries: constant/materialProperties (the card),
+    constant/squeezeFlowProperties (physics switches), constant/
+    pressProperties (the press).
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "pimpleControl.H"
+#include "MULES.H"
+#include "upwind.H"
+#include "gaussConvectionScheme.H"
+#include "press.H"
+#include "polymerMaterial.H"
+#include "equationOfState.H"
+#include "viscosityLaw.H"
+#include "crystallisationModel.H"
+#include "thermalProperties.H"
+#include "fibreOrientationModel.H"
+#include "coefficients.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Compressible two-phase (melt, air) VoF squeeze flow of a polymer"
+        " melt in a closing press"
+    );
+
+    #include "postProcess.H"
+
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    pimpleControl pimple(mesh);
+
+    #include "createTimeControls.H"
+    #include "readTimeControls.H"
+    #include "createFields.H"
+    #include "createMonitors.H"
+    #include "CourantNo.H"
+    #include "setInitialDeltaT.H"
+
+    // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readTimeControls.H"
+        #include "CourantNo.H"
+        #include "setDeltaT.H"
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        // Close the press: move the upper tool and compress the mesh
+        pointField pointsOld(mesh.points());
+        thePress.move();
+        U.correctBoundaryConditions();
+
+        Info<< "Press: gap = " << thePress.gap()
+            << " m, velocity = " << thePress.velocity() << " m/s" << endl;
+
+        while (pimple.loop())
+        {
+            #include "updateProperties.H"
+            #include "UEqn.H"
+
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+        }
+
+        // Transport on the converged conservative flux of the step
+        #include "alphaEqn.H"
+        #include "TEqn.H"
+
+        #include "crystallisationEqn.H"
+        #include "fibreEqn.H"
+
+        thePress.updateForce(p, mu, U);
+        Info<< "Press: force = " << thePress.force() << " N" << endl;
+
+        #include "checkFields.H"
+        #include "writeMonitors.H"
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //
