@@ -1,0 +1,195 @@
+"""The acrylic thermoforming tutorials (issue 6): their pre-processing
+(sheet mesh, faMesh, mould STL) and the free-bubble run, which needs no
+tool.  The cup and container runs wait for the solver's tools, contact
+and refinement (see the tutorials' README.md)."""
+
+import math
+import pathlib
+import re
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+REPO = pathlib.Path(__file__).resolve().parents[1]
+TUT = REPO/"tutorials"/"thermoforming"
+BIN = REPO/"platforms"/"linux64GccDPInt32Opt"/"bin"
+sys.path.insert(0, str(REPO/"scripts"/"pylib"))
+
+import mouldGeometry as mg  # noqa: E402
+import sheetResults as sr  # noqa: E402
+import thermoformingTheory as tt  # noqa: E402
+
+
+def copyCase(name, tmp_path):
+    dst = tmp_path/name
+    shutil.copytree(TUT/name, dst)
+    return dst
+
+
+def sh(env, cwd, *args, timeout=900):
+    proc = subprocess.run(list(args), cwd=cwd, env=env, capture_output=True,
+                          text=True, timeout=timeout)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    return proc.stdout
+
+
+# name, Allrun.pre arguments, faces, sheet area [m^2], h0 [m], area band
+# (the O-grid's 48 straight rim edges miss 1 - sin(x)/x = 0.29 % of the
+# disc, x = 2 pi/48: band 0.5 %; the rectangles are exact to Float32)
+CASES = [
+    ("bubbleInflation", [], 624, math.pi*0.05**2, 0.00276, 5e-3),
+    ("bubbleInflation", ["-grade", "opaque"], 624, math.pi*0.05**2, 0.003,
+     5e-3),
+    ("cupForming", [], 66*66, 0.1*0.1, 0.003, 1e-6),
+    ("cupForming", ["-grade", "transparent"], 66*66, 0.1*0.1, 0.00276,
+     1e-6),
+    ("rectangularContainer", [], 1000, 0.25*0.11, 0.003, 1e-6),
+    ("rectangularContainer", ["-uniform"], 16000, 0.25*0.11, 0.003, 1e-6),
+]
+
+
+@pytest.mark.parametrize("name,args,faces,area,h0,band", CASES)
+def test_allrun_pre(foam_env, tmp_path, name, args, faces, area, h0, band):
+    case = copyCase(name, tmp_path)
+    sh(foam_env, case, "./Allrun.pre", *args)
+    sheet = sr.readSeries(case)[0]
+    assert len(sheet) == faces
+    # The sheet's mid-surface is the plane z = 0 (the moulds' opening)
+    assert np.allclose(sheet.points[:, 2], 0, atol=1e-12)
+    assert sheet.areas().sum() == pytest.approx(area, rel=band)
+    assert np.allclose(sheet.field("h"), h0, rtol=1e-6)   # Float32
+    grade = "transparent" if h0 < 0.0029 else "opaque"
+    card = (case/"constant"/"materialProperties").read_text()
+    assert "etc/materials/PMMA-%s\"" % grade in card
+    log = (case/"log.makeFaMesh").read_text()
+    assert "End" in log
+
+    stls = list((case/"constant"/"triSurface").glob("*.stl")) \
+        if (case/"constant"/"triSurface").is_dir() else []
+    if name == "bubbleInflation":
+        assert not stls
+        return
+    assert len(stls) == 1
+    tris = mg.readSTL(stls[0])
+    lo, hi = tris.reshape(-1, 3).min(axis=0), tris.reshape(-1, 3).max(axis=0)
+    assert lo[2] == 0.0
+    # The clamped sheet covers the opening (cup: inside the 100 mm blank)
+    xy = np.abs(sheet.points[:, :2]).max(axis=0)
+    if name == "cupForming":
+        assert xy.min() > 0.030
+    else:
+        assert xy == pytest.approx([0.125, 0.055], abs=1e-7)
+    assert "Surface is closed" in (case/"log.surfaceCheck.mould").read_text()
+
+
+@pytest.mark.skipif(not (BIN/"membraneFormingFoam").exists(),
+                    reason="membraneFormingFoam not built")
+def test_bubble_coarse(foam_env, tmp_path):
+    """Coarse free bubble, 20 kPa: the pole lies between the two
+    free-bubble estimates at its own eta, the sheet volume is kept."""
+    case = copyCase("bubbleInflation", tmp_path)
+    bmd = case/"system"/"blockMeshDict"
+    text = bmd.read_text()
+    text = re.sub(r"\nn( +)12;", r"\nn\g<1>6;", text)
+    text = re.sub(r"\nnr( +)10;", r"\nnr\g<1>5;", text)
+    bmd.write_text(text)
+    sh(foam_env, case, "./Allrun", "-pressure", "20000", timeout=1800)
+    summ = sr_csv(case/"postProcessing"/"thermoforming"/"summary.csv")
+    h0, hp, eta = 0.00276, summ["hPole"][-1], summ["eta"][-1]
+    assert len(sr.readSeries(case)[-1]) == 156
+    # Between normal growth (thinnest) and uniform thinning at its eta
+    assert h0*tt.normalGrowthPole(eta) < hp < h0*tt.uniformThinning(eta)
+    # Pole height: the 624-face run gives eta = 0.350 at 20 kPa; the
+    # uniform-cap estimate 0.371.  Band 10 %: the coarse mesh and the
+    # estimate's uniform-thickness assumption.
+    assert eta == pytest.approx(0.350, rel=0.10)
+    # Sheet volume: the solver conserves it to ~1e-5 (624 faces); issue 6
+    # band 0.5 %
+    assert abs(summ["volumeChange"]).max() < 5e-3
+    # Equibiaxial pole: strain ratio near 1 in the middle (band 10 %, the
+    # middle 20 % of the radius holds a few faces of a coarse mesh)
+    assert summ["strainRatio"][-1] == pytest.approx(1.0, rel=0.10)
+    for png in ("thickness_stages.png", "profile.png", "strainArrows.png",
+                "bubbleThickness.png"):
+        assert (case/"postProcessing"/"thermoforming"/png).stat().st_size
+
+
+def sr_csv(path):
+    lines = pathlib.Path(path).read_text().splitlines()
+    names = lines[0].split(",")
+    data = np.array([[float(v) for v in ln.split(",")] for ln in lines[1:]])
+    return {n: data[:, i] for i, n in enumerate(names)}
+
+
+@pytest.mark.skipif(not (BIN/"membraneFormingFoam").exists(),
+                    reason="membraneFormingFoam not built")
+def test_cup_coarse(foam_env, tmp_path):
+    """Coarse cup (22 x 22 faces, opaque, 1.4 MPa, perfect stick): the
+    thinnest point is in the corner, below Williams' side-wall thickness,
+    the flange keeps its thickness, the two symmetry lines agree, the sheet
+    volume is kept."""
+    case = copyCase("cupForming", tmp_path)
+    bmd = case/"system"/"blockMeshDict"
+    text = re.sub(r"\n(n[xy] +)66;", r"\n\g<1>22;", bmd.read_text())
+    bmd.write_text(text)
+    sh(foam_env, case, "./Allrun", "-grade", "opaque", timeout=1800)
+    out = case/"postProcessing"/"thermoforming"
+    cup = tt.WilliamsCup(0.030, 0.040)
+    profs = {p: sr_csv(out/("cupProfile_%s.csv" % p)) for p in ("XZ", "YZ")}
+    S, t = profs["XZ"]["S"], profs["XZ"]["t_t0"]
+    k = int(np.argmin(t))
+    # The corner: within two faces (2 x 4.5 mm) of S = Hd
+    assert abs(S[k] - 0.040) < 0.0091
+    # Thinner than the end of Williams' side wall (0.358), not torn
+    assert 0.05 < t[k] < cup.h2
+    # Regression band: 14 Dec 2026, this mesh, t/t0 = 0.218 at S = 33 mm;
+    # +-15 % leaves room for solver tuning, not for a change of behaviour
+    assert t[k] == pytest.approx(0.218, rel=0.15)
+    # Square symmetry: the two lines are the same (paper, Figs. 12-13)
+    assert np.allclose(profs["XZ"]["t_t0"], profs["YZ"]["t_t0"], rtol=1e-3)
+    # Flange (outside the rim, pressed on the mould): h0 within 2 % (the
+    # paper's opaque flange: 2.94 mm of 3 mm)
+    last = sr.readSeries(case)[-1]
+    c = last.centroids()
+    flange = np.hypot(c[:, 0], c[:, 1]) > 0.036
+    assert np.allclose(last.field("h")[flange], 0.003, rtol=0.02)
+    # Sheet volume with the solver's element areas: issue 6 band 0.5 %
+    summ = sr_csv(out/"summary.csv")
+    assert abs(summ["volumeChange"]).max() < 5e-3
+    assert (out/"cupThickness.png").stat().st_size > 5000
+
+
+@pytest.mark.skipif(not (BIN/"membraneFormingFoam").exists(),
+                    reason="membraneFormingFoam not built")
+def test_container_coarse_no_refinement(foam_env, tmp_path):
+    """The 1000-face container without refinement (the solver has no
+    refinement yet): the waist is touched before the ceiling, at the times
+    the mould was designed for, and the sheet volume is kept."""
+    case = copyCase("rectangularContainer", tmp_path)
+    sh(foam_env, case, "./Allrun.pre")
+    sh(foam_env, case, "membraneFormingFoam", timeout=1800)
+    sh(foam_env, case, "foamToVTK", "-finiteAreaFields")
+    sh(foam_env, case, sys.executable, str(REPO/"scripts"/"plotThermoforming"),
+       ".", "--kind", "container", "--z1", "0.02", "--Hc", "0.045",
+       "--mould", "constant/triSurface/containerMould.stl")
+    out = case/"postProcessing"/"thermoforming"
+    tw, tc = sr_csv(out/"contact.csv")["firstContact"]
+    # The paper's order: waist (zone A) first, then the ceiling (zone B)
+    assert 0 < tw < tc
+    # The ramp reaches the estimated ceiling pressure at 100 ms
+    # (membraneProperties): the estimate's uniform-arc assumption, 10 %
+    assert tc == pytest.approx(0.100, rel=0.10)
+    # The mould's design ratio 0.875 (containerContactRatio); measured
+    # 0.905 on 14 Dec 2026: band 0.05 for the cylindrical-bubble estimate
+    assert tw/tc == pytest.approx(0.875, abs=0.05)
+    # Regression: 96.6 ms and 106.7 ms measured (14 Dec 2026), +-5 %
+    assert tw == pytest.approx(0.0966, rel=0.05)
+    assert tc == pytest.approx(0.1067, rel=0.05)
+    summ = sr_csv(out/"summary.csv")
+    assert set(summ["nFaces"]) == {1000}
+    assert abs(summ["volumeChange"]).max() < 5e-3      # issue 6: 0.5 %
+    for png in ("contours_XZ.png", "contours_YZ.png", "faceCount.png"):
+        assert (out/png).stat().st_size > 5000
