@@ -17,21 +17,24 @@
 import pathlib
 import re
 import shutil
+import sys
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
 from scipy.interpolate import CubicSpline
 from scipy.optimize import brentq
 
 from conftest import REPO, run_app, write_foam_dict
 
+sys.path.insert(0, str(REPO / "scripts" / "pylib"))
+from membraneReference import (  # noqa: E402
+    C01, C10, H0, RADIUS, axisymmetric_shot, mr_tension,
+    reference_pole_height, reference_pressure_curve)
+
 TUTORIAL = REPO / "tutorials" / "membraneForming" / "circularInflation"
 
-# Tutorial data (constant/materialProperties, system/blockMeshDict)
-C10, C01 = 1e5, 2e4      # [Pa]
-H0 = 0.002               # [m]
-RADIUS = 0.1             # [m]
+# Tutorial data (constant/materialProperties, system/blockMeshDict):
+# C10, C01 [Pa], H0, RADIUS [m] from membraneReference
 
 
 # ---------------------------------------------------------------------------
@@ -145,73 +148,9 @@ def last_time(case):
 # Independent axisymmetric reference (shooting)
 # ---------------------------------------------------------------------------
 
-def mr_tension(l1, l2, c10=C10, c01=C01):
-    """Meridional tension T1 = sigma1 h [N/m] of the Mooney-Rivlin membrane
-    (sigma1 = 2 (l1^2 - l3^2)(C10 + C01 l2^2), h = h0 l3)."""
-    l3 = 1.0 / (l1 * l2)
-    return 2 * H0 * (l1**2 - l3**2) * (c10 + c01 * l2**2) * l3
-
-
-def axisymmetric_shot(l0, p, c10=C10, c01=C01, w=0.0):
-    """Integrate the axisymmetric equilibrium of the inflated membrane from
-    the pole (stretch l0) to the rim, in the reference radius R.
-
-    State (r, l1, phi, z): deformed radius, meridional stretch, slope angle
-    of the meridian, depth below the pole.  l2 = r/R.
-        r'   = l1 cos(phi)
-        z'   = l1 sin(phi)
-        phi' = l1 (pn - T2 sin(phi)/r)/T1      (normal equilibrium)
-        (r T1)' = l1 T2 cos(phi) + R w sin(phi)  (meridional equilibrium)
-    with pn = p + w cos(phi)/(l1 l2): a follower pressure p and a dead
-    load w per unit reference area along the axis (the weight rho h0 g of
-    a sagging sheet), whose tangential part enters the meridional
-    equation.
-    """
-    eps = 1e-6 * RADIUS
-    d = 1e-7
-
-    def mr_tension(l1, l2):
-        return globals()["mr_tension"](l1, l2, c10, c01)
-
-    def rhs(R, y):
-        r, l1, phi, _ = y
-        l2 = r / R
-        t1 = mr_tension(l1, l2)
-        t2 = mr_tension(l2, l1)
-        dt1dl1 = (mr_tension(l1 * (1 + d), l2)
-                  - mr_tension(l1 * (1 - d), l2)) / (2 * d * l1)
-        dt1dl2 = (mr_tension(l1, l2 * (1 + d))
-                  - mr_tension(l1, l2 * (1 - d))) / (2 * d * l2)
-        dr = l1 * np.cos(phi)
-        dl2 = (dr - l2) / R
-        dl1 = (l1 * t2 * np.cos(phi) + R * w * np.sin(phi)
-               - dr * t1 - r * dt1dl2 * dl2) / (r * dt1dl1)
-        pn = p + w * np.cos(phi) / (l1 * l2)
-        dphi = l1 * (pn - t2 * np.sin(phi) / r) / t1
-        return [dr, dl1, dphi, l1 * np.sin(phi)]
-
-    # Near the pole the cap is spherical: phi = kappa s, kappa = p/(2 T0)
-    pn0 = p + w / l0**2
-    y0 = [l0 * eps, l0, pn0 * l0 * eps / (2 * mr_tension(l0, l0)), 0.0]
-    sol = solve_ivp(rhs, (eps, RADIUS), y0, method="DOP853",
-                    rtol=1e-10, atol=1e-13)
-    return sol.y[:, -1]
-
-
-def reference_pole_height(p, w=0.0, full=False):
-    """Pole height [m] at pressure p [Pa] and dead load w [Pa] (first
-    branch: smallest pole stretch whose meridian ends on the clamped rim,
-    r(a) = a)."""
-    def miss(l0):
-        return axisymmetric_shot(l0, p, w=w)[0] / RADIUS - 1
-    grid = np.linspace(1.0001, 2.5, 50)
-    values = [miss(l) for l in grid]
-    for i in range(len(grid) - 1):
-        if values[i] * values[i + 1] < 0:
-            l0 = brentq(miss, grid[i], grid[i + 1], xtol=1e-13)
-            end = axisymmetric_shot(l0, p, w=w)
-            return end if full else end[3]
-    raise AssertionError("no axisymmetric solution at p = %g" % p)
+# mr_tension, axisymmetric_shot, reference_pole_height and
+# reference_pressure_curve: scripts/pylib/membraneReference.py, shared with
+# the speed-accuracy study and the extremes tests.
 
 
 def test_reference_global_equilibrium():
@@ -268,26 +207,6 @@ def test_gravity_sag(tmp_path, foam_env):
     print("sag", Hsim, Href, Hsim / Href - 1)
     # 2%, as for the pressure case (measured -0.21%)
     assert Hsim == pytest.approx(Href, rel=0.02)
-
-
-def reference_pressure_curve(c10, c01, l0s):
-    """(pole height, pressure) of the clamped disc parametrised by the pole
-    stretch l0: for each l0 the pressure whose meridian ends on the rim.
-    Follows the curve past the pressure maximum."""
-    def miss(p, l0):
-        return axisymmetric_shot(l0, p, c10, c01)[0] / RADIUS - 1
-    H, P = [], []
-    guess = 100.0
-    for l0 in l0s:
-        # bracket by expanding about the previous pressure
-        lo, hi = guess / 1.5, guess * 1.5
-        while miss(lo, l0) * miss(hi, l0) > 0:
-            lo, hi = lo / 1.5, hi * 1.5
-        p = brentq(miss, lo, hi, args=(l0,), xtol=1e-8)
-        H.append(axisymmetric_shot(l0, p, c10, c01)[3])
-        P.append(p)
-        guess = p
-    return np.array(H), np.array(P)
 
 
 @pytest.fixture(scope="module")

@@ -159,6 +159,58 @@ const membraneSheet::sheetModelType sheetModel =
         membraneSheet::sheetModelType::hyperelastic
     );
 
+// Restart (issue 7): a time written by this solver holds the state of
+// the sheet in uniform/membraneState (written last, by a rename, so that
+// its presence means a complete write).  The sheet is then built on the
+// reference configuration (constant/polyMesh/points) and thickness, and
+// continues from the state.
+autoPtr<dictionary> restartStatePtr;
+{
+    const fileName stateFile(runTime.timePath()/"uniform"/"membraneState");
+
+    if (isFile(stateFile))
+    {
+        IFstream is(stateFile);
+        restartStatePtr.reset(new dictionary(is));
+
+        pointIOField referencePoints
+        (
+            IOobject
+            (
+                "points",
+                runTime.constant(),
+                polyMesh::meshSubDir,
+                mesh,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE,
+                false
+            )
+        );
+        mesh.movePoints(referencePoints);
+        aMesh.movePoints();
+
+        Info<< "Restart at time " << runTime.timeName()
+            << " from the sheet state " << stateFile << endl;
+    }
+    else if (isFile(runTime.timePath()/polyMesh::meshSubDir/"points"))
+    {
+        FatalErrorInFunction
+            << "Time " << runTime.timeName() << " holds a moved mesh but "
+            << "no sheet state " << stateFile << ": an incomplete write "
+            << "(the run was killed while writing?).  Remove "
+            << runTime.timePath() << " and restart from the previous "
+            << "written time" << exit(FatalError);
+    }
+}
+
+areaScalarField h0Restart("h0", h);
+h0Restart.writeOpt() = IOobject::NO_WRITE;
+if (restartStatePtr.valid())
+{
+    h0Restart.primitiveFieldRef() =
+        restartStatePtr().get<scalarField>("h0");
+}
+
 membraneSheet sheet
 (
     mesh,
@@ -171,7 +223,8 @@ membraneSheet sheet
     sheetRho,
     sheetT,
     sheetP,
-    h
+    restartStatePtr.valid() ? h0Restart : h,
+    restartStatePtr.valid() ? &restartStatePtr() : nullptr
 );
 
 // Heat on the sheet (optional sub-dictionary heat)
@@ -233,6 +286,10 @@ if (membraneProperties.found("heat"))
             TPtr()
         )
     );
+    if (restartStatePtr.valid())
+    {
+        heatPtr->readState(restartStatePtr());
+    }
     sheet.setFaceTemperature(heatPtr->meanT());
 }
 
@@ -302,6 +359,15 @@ if (membraneProperties.found("fibreOrientation"))
 
     fibresPtr = &material.fibreOrientation();
     FOld = sheet.faceDeformationGradients();
+
+    if (restartStatePtr.valid())
+    {
+        APtr().primitiveFieldRef() =
+            restartStatePtr().get<symmTensorField>("A");
+        APtr().correctBoundaryConditions();
+        FOld = restartStatePtr().get<tensorField>("FOld");
+        fibrePending = restartStatePtr().get<scalar>("fibrePending");
+    }
 }
 
 if
@@ -356,3 +422,37 @@ if (Pstream::master())
 auto monitor = [&]() -> Ostream& { return monitorPtr(); };
 
 label nSteps = 0;
+
+//- Snap-through detection under pressure control (snapThroughCheck.H):
+//  window [steps] and state
+const bool volumeControl = membraneProperties.found("volume");
+const label snapThroughWindow =
+    membraneProperties.lookupOrDefault<label>("snapThroughWindow", 20);
+if (snapThroughWindow < 1)
+{
+    FatalIOErrorInFunction(membraneProperties)
+        << "Entry snapThroughWindow must be >= 1"
+        << exit(FatalIOError);
+}
+scalar snapV0 = sheet.enclosedVolume();
+scalar snapP0 = sheet.pressure();
+scalar snapT0 = runTime.value();
+scalar snapKmax = 0;
+bool snapReported = false;
+bool snapArmed = false;
+
+// The quasi-static check's state (quasiStaticCheck.H)
+bool overKineticLimit = false;
+
+if (restartStatePtr.valid())
+{
+    const dictionary& state = restartStatePtr();
+    nSteps = state.get<label>("steps");
+    snapV0 = state.get<scalar>("snapV0");
+    snapP0 = state.get<scalar>("snapP0");
+    snapT0 = state.get<scalar>("snapT0");
+    snapKmax = state.get<scalar>("snapKmax");
+    snapReported = state.get<bool>("snapReported");
+    snapArmed = state.get<bool>("snapArmed");
+    overKineticLimit = state.get<bool>("overKineticLimit");
+}

@@ -36,6 +36,8 @@ Description
 #include <cmath>
 #include "faCFD.H"
 #include "OFstream.H"
+#include "IFstream.H"
+#include "pointIOField.H"
 #include "polymerMaterial.H"
 #include "equationOfState.H"
 #include "hyperelasticLaw.H"
@@ -68,7 +70,6 @@ int main(int argc, char *argv[])
     const scalar tStart = runTime.value();
     const scalar tEnd = runTime.endTime().value();
     const scalar clockStart = runTime.elapsedClockTime();
-    bool overKineticLimit = false;
 
     while (runTime.run())
     {
@@ -113,6 +114,7 @@ int main(int argc, char *argv[])
         }
 
         #include "quasiStaticCheck.H"
+        #include "snapThroughCheck.H"
 
         if (nSteps % reportInterval == 0)
         {
@@ -159,6 +161,7 @@ int main(int argc, char *argv[])
             }
             sheet.moveMesh(aMesh);
             runTime.write();
+            #include "writeState.H"
             #include "writeSheet.H"
 
             Info<< "Time = " << runTime.timeName() << ": written, "

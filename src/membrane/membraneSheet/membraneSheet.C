@@ -864,7 +864,8 @@ Foam::membraneSheet::membraneSheet
     const scalar rho,
     const scalar T,
     const scalar pRef,
-    const areaScalarField& h0
+    const areaScalarField& h0,
+    const dictionary* state
 )
 :
     mesh_(mesh),
@@ -1020,6 +1021,10 @@ Foam::membraneSheet::membraneSheet
     const scalar t0 = mesh.time().value();
     forAll(tools_, k)
     {
+        if (state)
+        {
+            break;
+        }
         forAll(x_, i)
         {
             if (tools_[k].inside(x_[i], t0, contactTolerance_))
@@ -1037,6 +1042,11 @@ Foam::membraneSheet::membraneSheet
     referenceVolume_ = enclosedVolume_;
     nSteps_ = 0;
     calcForces(t0);
+
+    if (state)
+    {
+        readState(*state);
+    }
 }
 
 

@@ -349,6 +349,9 @@ private:
         //- Lumped masses, with optional mass scaling
         void makeMasses();
 
+        //- Continue from a state written by writeState
+        void readState(const dictionary& state);
+
         //- Second Piola-Kirchhoff stress S [Pa] and strain energy W
         //  [J/m^3] at C (face facei, for messages); with wrinkling the
         //  relaxed (tension-field) state: no stress when slack, uniaxial
@@ -414,7 +417,10 @@ public:
         //- Construct from the meshes, the membraneProperties dictionary,
         //  the laws (null when the sheet model does not use them), the
         //  density [kg/m^3], the initial temperature [K] and the pressure
-        //  of the viscosity [Pa], and the initial thickness [m]
+        //  of the viscosity [Pa], and the initial thickness [m].  With a
+        //  state (restart, written by writeState) the mesh must be in the
+        //  reference configuration and h0 the reference thickness; the
+        //  sheet then continues from the stored state
         membraneSheet
         (
             fvMesh& mesh,
@@ -425,7 +431,8 @@ public:
             const scalar rho,
             const scalar T,
             const scalar pRef,
-            const areaScalarField& h0
+            const areaScalarField& h0,
+            const dictionary* state = nullptr
         );
 
         //- No copy construct
@@ -590,6 +597,11 @@ public:
             void moveMesh(faMesh& aMesh);
 
             //- Write the column names of membrane.dat
+            //- Write the state that a restart needs (reference points and
+            //  thickness, positions, half-step velocities, forces, contact
+            //  state, stresses, energies, last step) as dictionary entries
+            void writeState(Ostream& os) const;
+
             static void writeMonitorHeader(Ostream& os);
 
             //- Write a line of membrane.dat

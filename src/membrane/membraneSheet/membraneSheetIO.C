@@ -187,6 +187,122 @@ void Foam::membraneSheet::writeMonitor
         << dissipatedEnergy() << tab << contactWork() << tab
         << maxDisplacement() << endl;
 }
+void Foam::membraneSheet::writeState(Ostream& os) const
+{
+    // Symmetric 2D tensors as (xx xy yy) triples
+    auto write2D = [&](const word& key, const List<symmTensor2D>& S)
+    {
+        vectorField v(S.size());
+        forAll(S, i)
+        {
+            v[i] = vector(S[i].xx(), S[i].xy(), S[i].yy());
+        }
+        os.writeEntry(key, v);
+    };
+
+    // The reference thickness per face: the first triangle of each face
+    scalarField h0(aMesh_.nFaces(), 0);
+    forAll(triFace_, ti)
+    {
+        h0[triFace_[ti]] = triH0_[ti];
+    }
+
+    os.writeEntry("nSteps", nSteps_);
+    os.writeEntry("dtOld", dtOld_);
+    os.writeEntry("p", p_);
+    os.writeEntry("externalWork", externalWork_);
+    os.writeEntry("internalEnergy", internalEnergy_);
+    os.writeEntry("kineticEnergy", kineticEnergy_);
+    os.writeEntry("dissipatedEnergy", dissipatedEnergy_);
+    os.writeEntry("dissipationPending", dissipationPending_);
+    os.writeEntry("viscousPower", viscousPower_);
+    os.writeEntry("contactWork", contactWork_);
+    os.writeEntry("enclosedVolume", enclosedVolume_);
+    os.writeEntry("referenceVolume", referenceVolume_);
+    os.writeEntry("X0", X0_);
+    os.writeEntry("h0", h0);
+    os.writeEntry("x", x_);
+    os.writeEntry("v", v_);
+    os.writeEntry("fInt", fInt_);
+    os.writeEntry("fExt", fExt_);
+    os.writeEntry("nodeArea", nodeArea_);
+    os.writeEntry("nodeTool", nodeTool_);
+    os.writeEntry("stickPosition", stickPosition_);
+    os.writeEntry("nodeContactTime", nodeContactTime_);
+    os.writeEntry("nodeContactNormal", nodeContactNormal_);
+    write2D("triC", triC_);
+    write2D("triS", triS_);
+    os.writeEntry("triEta", triEta_);
+    os.writeEntry("faceT", faceT_);
+    os.writeEntry("faceX", faceX_);
+}
+
+
+void Foam::membraneSheet::readState(const dictionary& state)
+{
+    auto read2D = [&](const word& key, List<symmTensor2D>& S)
+    {
+        const vectorField v(state.get<vectorField>(key));
+        S.setSize(v.size());
+        forAll(v, i)
+        {
+            S[i] = symmTensor2D(v[i].x(), v[i].y(), v[i].z());
+        }
+    };
+
+    // The reference configuration must be the one of the state
+    const pointField X0(state.get<pointField>("X0"));
+    if (X0.size() != X0_.size() || max(mag(X0 - X0_)) > 1e-9*max(mag(X0_)))
+    {
+        FatalIOErrorInFunction(state)
+            << "The restart state does not belong to this sheet: its "
+            << "reference points differ from constant/polyMesh"
+            << exit(FatalIOError);
+    }
+
+    nSteps_ = state.get<label>("nSteps");
+    dtOld_ = state.get<scalar>("dtOld");
+    p_ = state.get<scalar>("p");
+    externalWork_ = state.get<scalar>("externalWork");
+    internalEnergy_ = state.get<scalar>("internalEnergy");
+    kineticEnergy_ = state.get<scalar>("kineticEnergy");
+    dissipatedEnergy_ = state.get<scalar>("dissipatedEnergy");
+    dissipationPending_ = state.get<scalar>("dissipationPending");
+    viscousPower_ = state.get<scalar>("viscousPower");
+    contactWork_ = state.get<scalar>("contactWork");
+    enclosedVolume_ = state.get<scalar>("enclosedVolume");
+    referenceVolume_ = state.get<scalar>("referenceVolume");
+    x_ = state.get<pointField>("x");
+    v_ = state.get<vectorField>("v");
+    fInt_ = state.get<vectorField>("fInt");
+    fExt_ = state.get<vectorField>("fExt");
+    nodeArea_ = state.get<vectorField>("nodeArea");
+    nodeTool_ = state.get<labelList>("nodeTool");
+    stickPosition_ = state.get<vectorField>("stickPosition");
+    nodeContactTime_ = state.get<scalarField>("nodeContactTime");
+    nodeContactNormal_ = state.get<vectorField>("nodeContactNormal");
+    read2D("triC", triC_);
+    read2D("triS", triS_);
+    triEta_ = state.get<scalarField>("triEta");
+    faceT_ = state.get<scalarField>("faceT");
+    faceX_ = state.get<scalarField>("faceX");
+
+    if
+    (
+        x_.size() != X0_.size() || v_.size() != X0_.size()
+     || triC_.size() != triPoints_.size()
+     || faceT_.size() != aMesh_.nFaces()
+    )
+    {
+        FatalIOErrorInFunction(state)
+            << "The restart state has the wrong sizes for this sheet"
+            << exit(FatalIOError);
+    }
+
+    Info<< "Sheet restarted from its state at step " << nSteps_
+        << " (pressure " << p_ << " Pa, external work " << externalWork_
+        << " J)" << endl;
+}
 
 
 // ************************************************************************* //

@@ -400,4 +400,33 @@ void Foam::sheetHeat::updateFields
 }
 
 
+void Foam::sheetHeat::writeState(Ostream& os) const
+{
+    os.writeEntry("heatPending", pending_);
+    os.writeEntry("heatLayerT", T_);
+    os.writeEntry("heatTheta", theta_);
+    os.writeEntry("heatTplus", Tplus_);
+    os.writeEntry("heatTminus", Tminus_);
+}
+
+
+void Foam::sheetHeat::readState(const dictionary& state)
+{
+    pending_ = state.get<scalar>("heatPending");
+    const scalarField T(state.get<scalarField>("heatLayerT"));
+    const scalarField theta(state.get<scalarField>("heatTheta"));
+    if (T.size() != T_.size() || theta.size() != theta_.size())
+    {
+        FatalIOErrorInFunction(state)
+            << "The restart state has " << T.size() << " layer values, "
+            << "this sheet " << T_.size() << " (nLayers changed?)"
+            << exit(FatalIOError);
+    }
+    T_ = T;
+    theta_ = theta;
+    Tplus_ = state.get<scalarField>("heatTplus");
+    Tminus_ = state.get<scalarField>("heatTminus");
+}
+
+
 // ************************************************************************* //

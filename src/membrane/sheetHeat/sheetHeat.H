@@ -188,6 +188,13 @@ public:
         //  through the layer centres and the two surface temperatures.
         List<scalarField> thicknessProfile(const label nPoints) const;
 
+        //- Write the state that a restart needs (layer temperatures,
+        //  Nakamura integrals, surface temperatures, pending time)
+        void writeState(Ostream& os) const;
+
+        //- Continue from a state written by writeState
+        void readState(const dictionary& state);
+
         //- Number of layers [-]
         label nLayers() const
         {
