@@ -292,6 +292,29 @@ def test_energy_balance_dynamic(tmp_path, foam_env):
     assert mon["dissipatedEnergy"][-1] == 0
 
 
+def test_quasi_static_warning(tmp_path, foam_env, inflation):
+    """The quasi-static check: silent on the damped tutorial ramp (the
+    start-up from rest, where E_int = 0, is not an excursion), and it warns
+    on a sudden undamped pressure declared quasiStatic (issue 4: warn when
+    E_kin > 5% of E_int, with the time and the ratio)."""
+    _, log, _ = inflation
+    assert "Run declared quasiStatic" not in log
+    case = copy_tutorial(tmp_path)
+    props = case / "constant" / "membraneProperties"
+    set_entry(props, "damping", 0)
+    text = props.read_text()
+    text = re.sub(r"pressure\s+table\s*\([^;]*\);",
+                  "pressure constant 3000;", text)
+    props.write_text(text)
+    set_entry(case / "system" / "controlDict", "endTime", 0.05)
+    set_entry(case / "system" / "controlDict", "writeInterval", 0.05)
+    dynamic = mesh_and_run(foam_env, case)
+    m = re.search(r"Run declared quasiStatic, but at time (\S+) s the kinetic"
+                  r" energy is (\S+) times", dynamic)
+    assert m, dynamic[-3000:]
+    assert float(m.group(2)) > 0.05
+
+
 def test_inflation_quasi_static(inflation):
     case, log, mon = inflation
     # At the end of the hold the bubble is at rest

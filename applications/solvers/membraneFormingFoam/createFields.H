@@ -441,8 +441,10 @@ scalar snapKmax = 0;
 bool snapReported = false;
 bool snapArmed = false;
 
-// The quasi-static check's state (quasiStaticCheck.H)
-bool overKineticLimit = false;
+// The quasi-static check's state (quasiStaticCheck.H).  A run from rest
+// starts with E_int = 0, so the start-up transient counts as an excursion
+// already under way: it is not reported, the next one is.
+bool overKineticLimit = true;
 
 if (restartStatePtr.valid())
 {

@@ -171,6 +171,14 @@ int main(int argc, char *argv[])
         }
     }
 
+    if (quasiStatic && overKineticLimit)
+    {
+        WarningInFunction
+            << "Run declared quasiStatic, but it ended with the kinetic"
+            << " energy above " << kineticLimit << " of the internal energy"
+            << endl;
+    }
+
     Info<< nl << nSteps << " steps, "
         << nSteps*sheet.nElements()
           /max(runTime.elapsedCpuTime(), SMALL)
