@@ -17,6 +17,63 @@ License
 
 #include "coefficients.H"
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using namespace Foam;
+
+scalar checkPositive(const dictionary& dict, const word& key, const scalar v)
+{
+    if (!(v > 0))
+    {
+        formFlow::badCoeff(dict, key, "must be > 0, found " + Foam::name(v));
+    }
+    return v;
+}
+
+
+scalar checkNonNegative
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar v
+)
+{
+    if (!(v >= 0))
+    {
+        formFlow::badCoeff(dict, key, "must be >= 0, found " + Foam::name(v));
+    }
+    return v;
+}
+
+
+scalar checkBounded
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar v,
+    const scalar minValue,
+    const scalar maxValue
+)
+{
+    if (!(v >= minValue && v <= maxValue))
+    {
+        formFlow::badCoeff
+        (
+            dict,
+            key,
+            "must lie in [" + Foam::name(minValue) + ", "
+          + Foam::name(maxValue) + "], found " + Foam::name(v)
+        );
+    }
+    return v;
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
 const Foam::dictionary& Foam::formFlow::modelCoeffs
@@ -75,12 +132,7 @@ Foam::scalar Foam::formFlow::readPositiveCoeff
     const word& key
 )
 {
-    const scalar value = readCoeff(dict, key);
-    if (!(value > 0))
-    {
-        badCoeff(dict, key, "must be > 0, found " + Foam::name(value));
-    }
-    return value;
+    return checkPositive(dict, key, readCoeff(dict, key));
 }
 
 
@@ -91,12 +143,7 @@ Foam::scalar Foam::formFlow::readPositiveCoeff
     const scalar deflt
 )
 {
-    const scalar value = readCoeff(dict, key, deflt);
-    if (!(value > 0))
-    {
-        badCoeff(dict, key, "must be > 0, found " + Foam::name(value));
-    }
-    return value;
+    return checkPositive(dict, key, readCoeff(dict, key, deflt));
 }
 
 
@@ -106,12 +153,7 @@ Foam::scalar Foam::formFlow::readNonNegativeCoeff
     const word& key
 )
 {
-    const scalar value = readCoeff(dict, key);
-    if (!(value >= 0))
-    {
-        badCoeff(dict, key, "must be >= 0, found " + Foam::name(value));
-    }
-    return value;
+    return checkNonNegative(dict, key, readCoeff(dict, key));
 }
 
 
@@ -122,12 +164,7 @@ Foam::scalar Foam::formFlow::readNonNegativeCoeff
     const scalar deflt
 )
 {
-    const scalar value = readCoeff(dict, key, deflt);
-    if (!(value >= 0))
-    {
-        badCoeff(dict, key, "must be >= 0, found " + Foam::name(value));
-    }
-    return value;
+    return checkNonNegative(dict, key, readCoeff(dict, key, deflt));
 }
 
 
@@ -139,18 +176,7 @@ Foam::scalar Foam::formFlow::readBoundedCoeff
     const scalar maxValue
 )
 {
-    const scalar value = readCoeff(dict, key);
-    if (!(value >= minValue && value <= maxValue))
-    {
-        badCoeff
-        (
-            dict,
-            key,
-            "must lie in [" + Foam::name(minValue) + ", "
-          + Foam::name(maxValue) + "], found " + Foam::name(value)
-        );
-    }
-    return value;
+    return checkBounded(dict, key, readCoeff(dict, key), minValue, maxValue);
 }
 
 
@@ -163,18 +189,11 @@ Foam::scalar Foam::formFlow::readBoundedCoeff
     const scalar deflt
 )
 {
-    const scalar value = readCoeff(dict, key, deflt);
-    if (!(value >= minValue && value <= maxValue))
-    {
-        badCoeff
+    return
+        checkBounded
         (
-            dict,
-            key,
-            "must lie in [" + Foam::name(minValue) + ", "
-          + Foam::name(maxValue) + "], found " + Foam::name(value)
+            dict, key, readCoeff(dict, key, deflt), minValue, maxValue
         );
-    }
-    return value;
 }
 
 
