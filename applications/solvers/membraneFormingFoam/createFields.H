@@ -211,12 +211,23 @@ if (restartStatePtr.valid())
         restartStatePtr().get<scalarField>("h0");
 }
 
+// The solid part of the blend: the card's hyperelastic or solidState
+// family
+const membraneSheet::solidLawType solidLaw =
+    membraneSheet::solidLawNames.getOrDefault
+    (
+        "solidLaw",
+        membraneProperties,
+        membraneSheet::solidLawType::hyperelastic
+    );
+
 membraneSheet sheet
 (
     mesh,
     aMesh,
     membraneProperties,
     sheetModel != membraneSheet::sheetModelType::viscous
+ && solidLaw == membraneSheet::solidLawType::hyperelastic
   ? &material.hyperelastic() : nullptr,
     sheetModel != membraneSheet::sheetModelType::hyperelastic
   ? &material.viscosity() : nullptr,
@@ -226,6 +237,39 @@ membraneSheet sheet
     restartStatePtr.valid() ? h0Restart : h,
     restartStatePtr.valid() ? &restartStatePtr() : nullptr
 );
+
+// The card's equation of state: the thickness of the molten sheet
+// (entry thickness equationOfState)
+sheet.setEquationOfState(material.eos());
+if
+(
+    sheetModel == membraneSheet::sheetModelType::blend
+ && solidLaw == membraneSheet::solidLawType::solidState
+)
+{
+    sheet.setSolidState(material.solidState());
+}
+
+// Molten-state Green-Lagrange strain of every face (frozen at the onset
+// of crystallisation, see membraneSheet::faceMoltenStrain)
+areaSymmTensorField Emolten
+(
+    IOobject
+    (
+        "Emolten",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    aMesh,
+    dimensionedSymmTensor("zero", dimless, Zero)
+);
+Emolten.primitiveFieldRef() = sheet.faceMoltenStrain();
+Emolten.correctBoundaryConditions();
+
+//- Does the crystallinity of the sheet evolve (heat with crystallisation)?
+bool sheetCrystallises = false;
 
 // Heat on the sheet (optional sub-dictionary heat)
 autoPtr<sheetHeat> heatPtr;
@@ -274,6 +318,7 @@ if (membraneProperties.found("heat"))
 
     const bool crystallise =
         heatDict.lookupOrDefault<bool>("crystallisation", false);
+    sheetCrystallises = crystallise;
 
     heatPtr.reset
     (

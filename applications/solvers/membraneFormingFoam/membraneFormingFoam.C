@@ -41,6 +41,7 @@ Description
 #include "polymerMaterial.H"
 #include "equationOfState.H"
 #include "hyperelasticLaw.H"
+#include "solidStateModel.H"
 #include "viscosityLaw.H"
 #include "coefficients.H"
 #include "membraneSheet.H"
@@ -100,7 +101,7 @@ int main(int argc, char *argv[])
         {
             heatPtr->advance(dt, sheet, aMesh, TPtr());
             sheet.setFaceTemperature(heatPtr->meanT());
-            if (sheetModel == membraneSheet::sheetModelType::blend)
+            if (sheetCrystallises)
             {
                 sheet.setFaceCrystallinity(heatPtr->meanX());
             }
@@ -159,6 +160,8 @@ int main(int argc, char *argv[])
             {
                 APtr().correctBoundaryConditions();
             }
+            Emolten.primitiveFieldRef() = sheet.faceMoltenStrain();
+            Emolten.correctBoundaryConditions();
             sheet.moveMesh(aMesh);
             runTime.write();
             #include "writeState.H"

@@ -8,7 +8,8 @@
 Description
     Write the forming result of this time as <case>/<time>/sheet.vtk, the
     neutral sheet file that mapFormingToFlow reads (src/sheet/README.md):
-    the membrane's mid-surface (the sheet nodes), thickness h and, where
+    the membrane's mid-surface (the sheet nodes), thickness h, the
+    molten-state strain Emolten and, where
     the case models them, the through-thickness temperature profile
     (Tlayers, from the -n to the +n surface), mean T, the mean Nakamura
     integral theta and the fibre orientation A.
@@ -19,6 +20,7 @@ Description
     formingSheet result(sheet.points(), aMesh.patch().localFaces());
 
     result.setField("h", h.primitiveField());
+    result.setField("Emolten", Emolten.primitiveField());
 
     if (heatPtr.valid())
     {

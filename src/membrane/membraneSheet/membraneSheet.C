@@ -18,6 +18,8 @@ License
 #include "membraneSheet.H"
 #include "hyperelasticLaw.H"
 #include "viscosityLaw.H"
+#include "equationOfState.H"
+#include "solidStateModel.H"
 #include "coefficients.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -33,6 +35,20 @@ Foam::membraneSheet::sheetModelNames
     { sheetModelType::hyperelastic, "hyperelastic" },
     { sheetModelType::viscous, "viscous" },
     { sheetModelType::blend, "blend" },
+});
+
+const Foam::Enum<Foam::membraneSheet::thicknessModelType>
+Foam::membraneSheet::thicknessModelNames
+({
+    { thicknessModelType::incompressible, "incompressible" },
+    { thicknessModelType::equationOfState, "equationOfState" },
+});
+
+const Foam::Enum<Foam::membraneSheet::solidLawType>
+Foam::membraneSheet::solidLawNames
+({
+    { solidLawType::hyperelastic, "hyperelastic" },
+    { solidLawType::solidState, "solidState" },
 });
 
 
@@ -463,6 +479,75 @@ void Foam::membraneSheet::stress
 }
 
 
+void Foam::membraneSheet::solidStateStress
+(
+    const symmTensor2D& C,
+    const label facei,
+    symmTensor2D& S,
+    scalar& W
+) const
+{
+    S = symmTensor2D(Zero);
+    W = 0;
+
+    // Molten until the onset of crystallisation: no solid strain
+    if (!faceFrozen_[facei])
+    {
+        return;
+    }
+
+    if (!solid_)
+    {
+        FatalErrorInFunction
+            << "solidLaw solidState: no solidState model given to the "
+            << "sheet" << exit(FatalError);
+    }
+
+    // The face's reference basis (E1, E2, N) and Cm = Fm^T Fm in it
+    const vector& E1 = faceE1_[facei];
+    const vector& E2 = faceE2_[facei];
+    const vector& N = faceN_[facei];
+    const tensor& Fm = faceFmolten_[facei];
+    const vector m1(Fm & E1);
+    const vector m2(Fm & E2);
+
+    // In-plane solid strain, E13 = E23 = 0
+    const scalar e11 = 0.5*(C.xx() - (m1 & m1));
+    const scalar e12 = 0.5*(C.xy() - (m1 & m2));
+    const scalar e22 = 0.5*(C.yy() - (m2 & m2));
+
+    // E in global axes for a given E33
+    auto globalE = [&](const scalar e33)
+    {
+        return symmTensor
+        (
+            symm
+            (
+                e11*(E1*E1) + e12*(E1*E2 + E2*E1) + e22*(E2*E2)
+              + e33*(N*N)
+            )
+        );
+    };
+
+    // Plane stress: E33 from S33 = 0 (S linear in E33 for St. Venant-
+    // Kirchhoff: one secant step from E33 = 0 to 1)
+    const scalar S330 = N & (solid_->S(globalE(0)) & N);
+    const scalar S331 = N & (solid_->S(globalE(1)) & N);
+    const scalar dS = S331 - S330;
+    const scalar e33 = mag(dS) > VSMALL ? -S330/dS : 0;
+
+    const symmTensor Sg(solid_->S(globalE(e33)));
+    S = symmTensor2D
+    (
+        E1 & (Sg & E1),
+        E1 & (Sg & E2),
+        E2 & (Sg & E2)
+    );
+
+    W = 0.5*(S.xx()*e11 + 2*S.xy()*e12 + S.yy()*e22);
+}
+
+
 void Foam::membraneSheet::viscousStress
 (
     const symmTensor2D& C,
@@ -520,6 +605,14 @@ Foam::scalar Foam::membraneSheet::elementDeltaT
           : scalar(1);
         M = Xs*max(law_->tangentModulus(l1, l2), 4*law_->shearModulus());
     }
+    if (solid_)
+    {
+        // St. Venant-Kirchhoff stiffens with the stretch: the reference
+        // tangent dP/dl = E (3 l^2 - lm^2)/2 <= 1.5 E l^2, and the step is
+        // taken on the current height (l L0): M = 1.5 l^4 M0
+        M = faceX_[triFace_[ti]]*solid_->maxWaveModulus()
+           *max(scalar(1), 1.5*sqr(sqr(l1)));
+    }
     const scalar omega = 2*Foam::sqrt(M/rho)/L;
 
     // Viscous and mass damping: c_d = (4 eta/rho)(4/L^2) + c; the
@@ -575,7 +668,14 @@ void Foam::membraneSheet::calcForces(const scalar t)
         {
             symmTensor2D Sh;
             scalar Wh;
-            stress(C, facei, Sh, Wh);
+            if (solidLaw_ == solidLawType::solidState)
+            {
+                solidStateStress(C, facei, Sh, Wh);
+            }
+            else
+            {
+                stress(C, facei, Sh, Wh);
+            }
             S += Xs*Sh;
             Wt = Xs*Wh;
         }
@@ -598,11 +698,15 @@ void Foam::membraneSheet::calcForces(const scalar t)
             symmTensor2D Sv;
             scalar eta;
             viscousStress(C, Edot, faceT_[facei], Sv, eta);
-            S += (1 - Xs)*Sv;
-            triEta_[ti] = (1 - Xs)*eta;
+
+            // The melt's Cauchy stress acts on the current volume
+            // J h0 A0 (J the face's volume ratio)
+            const scalar Jv = faceJ_[facei];
+            S += ((1 - Xs)*Jv)*Sv;
+            triEta_[ti] = (1 - Xs)*Jv*eta;
 
             viscousPower_ +=
-                triWeight_[ti]*triA0_[ti]*triH0_[ti]*(1 - Xs)
+                triWeight_[ti]*triA0_[ti]*triH0_[ti]*(1 - Xs)*Jv
                *(
                     Sv.xx()*Edot.xx() + 2*Sv.xy()*Edot.xy()
                   + Sv.yy()*Edot.yy()
@@ -844,7 +948,7 @@ Foam::tmp<Foam::scalarField> Foam::membraneSheet::faceThickness() const
     {
         const scalar w = triWeight_[ti];
         const scalar J = Foam::sqrt(max(det(triC_[ti]), VSMALL));
-        V[triFace_[ti]] += w*triA0_[ti]*triH0_[ti];
+        V[triFace_[ti]] += w*triA0_[ti]*triH0_[ti]*faceJ_[triFace_[ti]];
         A[triFace_[ti]] += w*triA0_[ti]*J;
     }
 
@@ -875,6 +979,28 @@ Foam::membraneSheet::membraneSheet
         sheetModelType::hyperelastic)),
     law_(law),
     viscosity_(viscosity),
+    thicknessModel_
+    (
+        thicknessModelNames.getOrDefault
+        (
+            "thickness",
+            dict,
+            model_ == sheetModelType::hyperelastic
+          ? thicknessModelType::incompressible
+          : thicknessModelType::equationOfState
+        )
+    ),
+    eos_(nullptr),
+    solidLaw_
+    (
+        solidLawNames.getOrDefault
+        (
+            "solidLaw",
+            dict,
+            solidLawType::hyperelastic
+        )
+    ),
+    solid_(nullptr),
     rho_(rho),
     pRef_(pRef),
     alpha_(formFlow::readBoundedCoeff(dict, "deltaTFactor", SMALL, 10, 0.9)),
@@ -907,6 +1033,13 @@ Foam::membraneSheet::membraneSheet
     nodeContactNormal_(X0_.size(), Zero),
     faceT_(aMesh.nFaces(), T),
     faceX_(aMesh.nFaces(), 0),
+    faceJ_(aMesh.nFaces(), 1),
+    solidOnsetX_
+    (
+        formFlow::readBoundedCoeff(dict, "solidOnsetX", 0, 1, 0.01)
+    ),
+    faceFrozen_(aMesh.nFaces(), false),
+    faceFmolten_(aMesh.nFaces(), tensor::I),
     p_(0),
     externalWork_(0),
     internalEnergy_(0),
@@ -923,9 +1056,30 @@ Foam::membraneSheet::membraneSheet
 {
     Info<< "Sheet: model " << sheetModelNames[model_] << ", density "
         << rho_ << " kg/m3, gravity " << g_ << ", wrinkling " << wrinkling_
-        << endl;
+        << nl << "    thickness " << thicknessModelNames[thicknessModel_]
+        << (dict.found("thickness") ? "" : " (default)") << endl;
 
-    if (model_ != sheetModelType::viscous && !law_)
+    if (model_ == sheetModelType::blend)
+    {
+        Info<< "    solidLaw " << solidLawNames[solidLaw_]
+            << (dict.found("solidLaw") ? "" : " (default)") << nl
+            << "    solidOnsetX " << solidOnsetX_ << endl;
+    }
+    else if (solidLaw_ == solidLawType::solidState)
+    {
+        FatalIOErrorInFunction(dict)
+            << "solidLaw solidState is the solid part of sheetModel blend"
+            << " (sheetModel is " << sheetModelNames[model_] << ")"
+            << exit(FatalIOError);
+    }
+
+    if
+    (
+        model_ != sheetModelType::viscous
+     && !(model_ == sheetModelType::blend
+       && solidLaw_ == solidLawType::solidState)
+     && !law_
+    )
     {
         FatalIOErrorInFunction(dict)
             << "sheetModel " << sheetModelNames[model_]
@@ -1255,27 +1409,102 @@ Foam::membraneSheet::faceDeformationGradients() const
         const vector a1 = g1[facei]/w[facei];
         const vector a2 = g2[facei]/w[facei];
         const vector a3 = a1 ^ a2;
-        const scalar J = mag(a3);
-        const vector n = a3/J;
+        const scalar Ja = mag(a3);
+        const vector n = a3/Ja;
         F[facei] =
             (a1*faceE1_[facei])
           + (a2*faceE2_[facei])
-          + ((n/J)*faceN_[facei]);
+          + ((n*(faceJ_[facei]/Ja))*faceN_[facei]);
     }
 
     return tF;
 }
 
 
+void Foam::membraneSheet::setSolidState(const solidStateModel& solid)
+{
+    if (solidLaw_ == solidLawType::solidState)
+    {
+        solid_ = &solid;
+    }
+}
+
+
+void Foam::membraneSheet::setEquationOfState(const equationOfState& eos)
+{
+    eos_ = &eos;
+    setFaceTemperature(scalarField(faceT_));
+}
+
+
 void Foam::membraneSheet::setFaceTemperature(const scalarField& T)
 {
     faceT_ = T;
+
+    if (thicknessModel_ == thicknessModelType::equationOfState)
+    {
+        if (!eos_)
+        {
+            FatalErrorInFunction
+                << "thickness equationOfState: no equation of state given "
+                << "to the sheet" << exit(FatalError);
+        }
+        forAll(faceJ_, facei)
+        {
+            faceJ_[facei] = rho_/eos_->rho(pRef_, faceT_[facei]);
+        }
+    }
 }
 
 
 void Foam::membraneSheet::setFaceCrystallinity(const scalarField& X)
 {
     faceX_ = X;
+
+    // Onset of crystallisation: freeze the molten-state deformation
+    tmp<tensorField> tF;
+    forAll(faceX_, facei)
+    {
+        if (!faceFrozen_[facei] && faceX_[facei] > solidOnsetX_)
+        {
+            if (!tF.valid())
+            {
+                tF = faceDeformationGradients();
+            }
+            faceFmolten_[facei] = tF()[facei];
+            faceFrozen_[facei] = true;
+        }
+    }
+}
+
+
+Foam::tmp<Foam::tensorField>
+Foam::membraneSheet::faceMoltenDeformationGradients() const
+{
+    tmp<tensorField> tF(faceDeformationGradients());
+    tensorField& F = tF.ref();
+    forAll(F, facei)
+    {
+        if (faceFrozen_[facei])
+        {
+            F[facei] = faceFmolten_[facei];
+        }
+    }
+    return tF;
+}
+
+
+Foam::tmp<Foam::symmTensorField>
+Foam::membraneSheet::faceMoltenStrain() const
+{
+    const tensorField F(faceMoltenDeformationGradients());
+    tmp<symmTensorField> tE(new symmTensorField(F.size()));
+    symmTensorField& E = tE.ref();
+    forAll(F, facei)
+    {
+        E[facei] = 0.5*(symm(F[facei].T() & F[facei]) - symmTensor::I);
+    }
+    return tE;
 }
 
 

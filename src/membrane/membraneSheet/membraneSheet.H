@@ -32,8 +32,17 @@ Description
         C   = F^T F                   in-plane right Cauchy-Green tensor
         S   = law.secondPK(C)         second Piola-Kirchhoff stress [Pa]
         f_a = h0 A0 F S grad N_a      internal nodal forces [N]
-        h   = h0/sqrt(det C)          thickness (incompressible law) [m]
+        h   = J h0/sqrt(det C)        thickness [m]
     \endverbatim
+
+    with J = 1 (thickness incompressible, the default of the hyperelastic
+    sheet) or J = rho0/rho(pRef, T) (thickness equationOfState, the
+    default of the molten sheets viscous and blend: the card's equation
+    of state at the face temperature, rho0 the density at the entry T).
+    The mass per reference area rho0 h0 is constant.  The viscous (melt)
+    stress acts on the current volume J h0 A0: its nodal forces carry
+    the factor J; the hyperelastic stress is per reference volume, so
+    that the printed Cauchy stresses are the eigenvalues of S C over J.
 
     The pressure p(t) acts on the deformed triangles along the faMesh face
     normal, f_a = p A_vec/3 (p > 0 pushes the sheet along the normal);
@@ -77,7 +86,14 @@ Description
     card's generalised Newtonian melt: plane-stress incompressible
     sigma = 2 eta (d + tr(d) I), eta = eta(T, sqrt(2 D:D), pRef), S pulled
     back with C) and blend (S = X S_hyperelastic + (1 - X) S_viscous with
-    the face's relative crystallinity X, the GMT form of seed 1).  The
+    the face's relative crystallinity X, the GMT form of seed 1).  With
+    solidLaw solidState the solid part of the blend is the card's
+    solidState family instead (seed 000 eq. 9): E_solid = (C3 - Cm)/2
+    with Cm = Fm^T Fm of the face at the onset of crystallisation (X above
+    solidOnsetX; E_solid = 0 before), S = S(E_solid) under plane stress
+    (E33 solved from S33 = 0; exact for the linear St. Venant-Kirchhoff
+    law, one Newton step otherwise; E13 = E23 = 0), per reference volume;
+    its energy S:E/2.  The
     viscous stress power is added to the dissipation; the stable step of a
     triangle includes the viscous and mass damping,
     dt = 2/(sqrt(omega^2 + (c_d/2)^2) + c_d/2), omega = 2 c/L,
@@ -113,6 +129,8 @@ namespace Foam
 
 class hyperelasticLaw;
 class viscosityLaw;
+class equationOfState;
+class solidStateModel;
 
 /*---------------------------------------------------------------------------*\
                         Class membraneSheet Declaration
@@ -134,6 +152,26 @@ public:
 
         //- Names of the sheet models
         static const Enum<sheetModelType> sheetModelNames;
+
+        //- Thickness of the sheet
+        enum class thicknessModelType
+        {
+            incompressible, //!< h = h0/(l1 l2)
+            equationOfState //!< h = J h0/(l1 l2), J = rho0/rho(pRef, T)
+        };
+
+        //- Names of the thickness models
+        static const Enum<thicknessModelType> thicknessModelNames;
+
+        //- Solid part of the blend
+        enum class solidLawType
+        {
+            hyperelastic,   //!< the card's hyperelastic law
+            solidState      //!< the card's solidState family (seed 000)
+        };
+
+        //- Names of the solid laws
+        static const Enum<solidLawType> solidLawNames;
 
 
 private:
@@ -157,6 +195,18 @@ private:
 
         //- Melt viscosity (null for hyperelastic)
         const viscosityLaw* viscosity_;
+
+        //- Thickness model
+        const thicknessModelType thicknessModel_;
+
+        //- Equation of state of the card (thickness equationOfState)
+        const equationOfState* eos_;
+
+        //- Solid part of the blend
+        const solidLawType solidLaw_;
+
+        //- Solid-state model of the card (solidLaw solidState)
+        const solidStateModel* solid_;
 
         //- Density of the sheet [kg/m^3]
         const scalar rho_;
@@ -287,6 +337,21 @@ private:
             //- Relative crystallinity of every face [-] (blend)
             scalarField faceX_;
 
+            //- Volume ratio J = rho0/rho(pRef, T) of every face [-]
+            //  (1 for the incompressible thickness)
+            scalarField faceJ_;
+
+            //- Crystallinity above which a face is solid [-]: its
+            //  molten-state deformation is frozen
+            scalar solidOnsetX_;
+
+            //- Has the face's molten-state deformation been frozen?
+            boolList faceFrozen_;
+
+            //- Deformation gradient of every face at the onset of
+            //  crystallisation [-] (global axes; I until then)
+            tensorField faceFmolten_;
+
             //- Reference in-plane basis and normal of every face
             vectorField faceE1_;
             vectorField faceE2_;
@@ -357,6 +422,18 @@ private:
         //  relaxed (tension-field) state: no stress when slack, uniaxial
         //  tension at the natural width when wrinkled
         void stress
+        (
+            const symmTensor2D& C,
+            const label facei,
+            symmTensor2D& S,
+            scalar& W
+        ) const;
+
+        //- Solid-state second Piola-Kirchhoff stress S [Pa] (in-plane,
+        //  the triangle's reference basis) and strain energy W [J/m^3]
+        //  at C of face facei, from the face's configuration at the onset
+        //  of crystallisation, under plane stress (S33 = 0)
+        void solidStateStress
         (
             const symmTensor2D& C,
             const label facei,
@@ -534,11 +611,45 @@ public:
             //- Current thickness of every face [m]
             tmp<scalarField> faceThickness() const;
 
+            //- Thickness model
+            thicknessModelType thicknessModel() const
+            {
+                return thicknessModel_;
+            }
+
+            //- Volume ratio J = rho0/rho(pRef, T) of every face [-]: the
+            //  current over the reference volume of the material (1 for
+            //  the incompressible thickness)
+            const scalarField& faceVolumeRatio() const
+            {
+                return faceJ_;
+            }
+
+            //- Has the molten-state deformation of each face been frozen
+            //  (crystallinity above solidOnsetX)?
+            const boolList& faceFrozen() const
+            {
+                return faceFrozen_;
+            }
+
+            //- Deformation gradient of every face at the onset of
+            //  crystallisation [-] (global axes; the current one while
+            //  the face is molten)
+            tmp<tensorField> faceMoltenDeformationGradients() const;
+
+            //- Molten-state Green-Lagrange strain of every face [-],
+            //  E = (Fm^T Fm - I)/2 with Fm the 3D deformation gradient
+            //  (thickness stretch included) at the onset of
+            //  crystallisation, the current one while molten; in the
+            //  global axes of the reference configuration
+            tmp<symmTensorField> faceMoltenStrain() const;
+
             //- 3D deformation gradient of every face [-], reference to
             //  current, global axes: F = g1 E1 + g2 E2 + l3 n N, with
             //  g1, g2 the face averages of the deformed tangents, E1, E2,
             //  N the reference basis, n the current normal and
-            //  l3 = 1/|g1 x g2| (incompressible, det F = 1)
+            //  l3 = J/|g1 x g2| (det F = J, the face's volume ratio; 1
+            //  for the incompressible thickness)
             tmp<tensorField> faceDeformationGradients() const;
 
             //- Contact heat transfer of every face on its two sides, +n
@@ -560,10 +671,27 @@ public:
 
         // Evolution
 
-            //- Set the temperature of every face [K] (melt viscosity)
+            //- Give the card's solid-state model (used by solidLaw
+            //  solidState)
+            void setSolidState(const solidStateModel& solid);
+
+            //- Solid part of the blend
+            solidLawType solidLaw() const
+            {
+                return solidLaw_;
+            }
+
+            //- Give the card's equation of state (used by the thickness
+            //  model equationOfState; J from the current temperatures)
+            void setEquationOfState(const equationOfState& eos);
+
+            //- Set the temperature of every face [K] (melt viscosity,
+            //  volume ratio J)
             void setFaceTemperature(const scalarField& T);
 
-            //- Set the relative crystallinity of every face [-] (blend)
+            //- Set the relative crystallinity of every face [-] (blend);
+            //  freezes the molten-state deformation of the faces whose
+            //  crystallinity exceeds solidOnsetX for the first time
             void setFaceCrystallinity(const scalarField& X);
 
             //- Stable time step alpha min(L_e/c_e) [s]

@@ -74,9 +74,9 @@ void Foam::membraneSheet::updateFields
         l1[facei] = Foam::sqrt(m + r);
         l2[facei] = Foam::sqrt(max(m - r, VSMALL));
 
-        // Principal Cauchy stresses: the eigenvalues of S C (those of
-        // F S F^T, J = 1), sorted
-        const symmTensor2D Sf(S[facei]/w[facei]);
+        // Principal Cauchy stresses: the eigenvalues of S C over J
+        // (those of F S F^T/J), sorted
+        const symmTensor2D Sf(S[facei]/(w[facei]*faceJ_[facei]));
         const scalar a11 = Sf.xx()*Cf.xx() + Sf.xy()*Cf.xy();
         const scalar a12 = Sf.xx()*Cf.xy() + Sf.xy()*Cf.yy();
         const scalar a21 = Sf.xy()*Cf.xx() + Sf.yy()*Cf.xy();
@@ -235,6 +235,8 @@ void Foam::membraneSheet::writeState(Ostream& os) const
     os.writeEntry("triEta", triEta_);
     os.writeEntry("faceT", faceT_);
     os.writeEntry("faceX", faceX_);
+    os.writeEntry("faceFrozen", faceFrozen_);
+    os.writeEntry("faceFmolten", faceFmolten_);
 }
 
 
@@ -286,6 +288,11 @@ void Foam::membraneSheet::readState(const dictionary& state)
     triEta_ = state.get<scalarField>("triEta");
     faceT_ = state.get<scalarField>("faceT");
     faceX_ = state.get<scalarField>("faceX");
+    if (state.found("faceFrozen"))
+    {
+        faceFrozen_ = state.get<boolList>("faceFrozen");
+        faceFmolten_ = state.get<tensorField>("faceFmolten");
+    }
 
     if
     (

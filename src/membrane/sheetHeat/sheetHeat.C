@@ -93,6 +93,10 @@ void Foam::sheetHeat::step
     const label nFaces = Tplus_.size();
     const scalarField h(sheet.faceThickness());
 
+    // The density rho0/J at the current volume ratio J of each face, so
+    // that the heat capacity per area rho h is that of the constant mass
+    const scalarField& Jv = sheet.faceVolumeRatio();
+
     scalarField fP, hP, TP, fM, hM, TM;
     sheet.faceContactHeat(fP, hP, TP, fM, hM, TM);
 
@@ -116,7 +120,7 @@ void Foam::sheetHeat::step
         const scalar dz = h[facei]/N;
         const scalar k = thermal_.kappaThickness(Tmean);
         const scalar Cp = thermal_.Cp(Tmean);
-        const scalar C = rho_*Cp*dz/dt;
+        const scalar C = (rho_/Jv[facei])*Cp*dz/dt;
         const scalar G = k/dz;
 
         // Side coefficients: contact, convection and radiation in series
@@ -230,7 +234,8 @@ void Foam::sheetHeat::step
         for (label facei = 0; facei < nFaces; ++facei)
         {
             const scalar dT =
-                dt*lap[facei]/(rho_*thermal_.Cp(Ti[facei])*h[facei]);
+                dt*lap[facei]
+               /((rho_/Jv[facei])*thermal_.Cp(Ti[facei])*h[facei]);
             for (label j = 0; j < N; ++j)
             {
                 T_[facei*N + j] += dT;
