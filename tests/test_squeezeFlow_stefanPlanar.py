@@ -95,12 +95,17 @@ def test_force_against_lubrication_theory(default_run):
     d, LbyH, err = force_error(case)
     sel = LbyH >= 10
     assert sel.sum() > 50
-    # Band: the measured error on the default mesh (16 cells across the
-    # gap) is -12 % to -15 % for L/h >= 10 (README, "Measured"); it is
-    # dominated by the melt front region (fountain flow, contact-line
-    # slip), which lubrication theory replaces by a flat front at L.  The
-    # band +-2 % around the measured range catches any regression of the
-    # pressure-velocity coupling, which would show as tens of per cent.
+    # Band set from measurement: the error on the default mesh (16 cells
+    # across the gap) is -14.8 % to -12.5 % for L/h >= 10 (README,
+    # "Measured", re-measured with the meltMassOut monitor in place); it
+    # is set by the melt front (wall rows of the VoF front lag the
+    # mid-gap front by 1.0 h at L/h = 10.7 and 3.5 h at L/h = 24), which
+    # lubrication theory replaces by a flat front at L.  Issue 3's 3 %
+    # band is met on stefanFilm instead (test_squeezeFlow_stefanFilm.py).
+    # The band (0 to -17 %, about 2 % beyond the measured range) catches
+    # any regression of the pressure-velocity coupling, which would show
+    # as tens of per cent; the no-slip wall option, measured -17.4 %,
+    # would fail it.
     assert err[sel].max() < 0.0, err[sel].max()
     assert err[sel].min() > -0.17, err[sel].min()
     # Flat initial front: the first step has no fountain region yet, and
@@ -116,8 +121,10 @@ def test_melt_mass_conserved(default_run):
     case, log = default_run
     m = load_dat(case / "postProcessing" / "meltMass" / "0" / "meltMass.dat")
     drift = abs(m["meltMass"][-1]/m["meltMass"][0] - 1)
-    # Issue 3: within 0.5 % (measured 1e-4)
+    # Issue 3: within 0.5 % (measured 1.0e-4)
     assert drift < 5e-3, drift
+    # Nothing leaves through the vent: the melt never reaches it
+    assert abs(m["meltMassOut"][-1]) < 1e-6*m["meltMass"][0]
 
 
 def test_fill_fraction(default_run):
@@ -245,10 +252,14 @@ def test_unbounded_run_stops(tmp_path, foam_env):
 # Slow tier: refinement and parallel
 
 @pytest.mark.skip(reason="not met: the force error is set by the melt front "
-                  "(wall-row lag of the VoF front, about 3.5 h behind the "
-                  "mid-gap front) and does not fall with refinement: "
-                  "-12.5 % on 16 cells across the gap, -13.2 % on 24 at "
-                  "L/h = 24 (README, Measured)")
+                  "(wall-row lag of the VoF front, 3.5 h behind the "
+                  "mid-gap front at L/h = 24) and does not fall with "
+                  "refinement: -12.5 % on 16 cells across the gap, -13.2 % "
+                  "on 24 at L/h = 24; no-slip, one-cell slip length and "
+                  "interface-only slip walls do not reduce the lag "
+                  "(README, Measured).  The refinement study of the "
+                  "closed form's exact case is in "
+                  "test_squeezeFlow_stefanFilm.py")
 @pytest.mark.slow
 def test_error_falls_with_refinement(tmp_path, foam_env):
     errors = []

@@ -12,6 +12,10 @@ scalar heatFromTools = 0;
 scalar sourceHeat = 0;
 scalar ventEnthalpyOutflow = 0;
 
+// Melt mass that has left through the vents [kg], cumulative, from the
+// bounded MULES flux alphaPhi1: meltMass + meltMassOut is conserved
+scalar meltMassOut = 0;
+
 if (Pstream::master())
 {
     const auto openMonitor =
@@ -34,7 +38,7 @@ if (Pstream::master())
         "fillFraction",
         "time fillFraction meltVolume cavityVolume"
     );
-    openMonitor(meltMassFile, "meltMass", "time meltMass");
+    openMonitor(meltMassFile, "meltMass", "time meltMass meltMassOut");
     openMonitor
     (
         fieldExtremaFile,

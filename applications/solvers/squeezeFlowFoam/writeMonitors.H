@@ -9,6 +9,22 @@
     const scalar meltVolume = gSum(a1*V);
     const scalar meltMass = gSum(a1*rho1.primitiveField()*V);
 
+    // Melt leaving through the vents in this step (alphaPhi1 is the
+    // volumetric melt flux of the alpha equation)
+    {
+        scalar meltOutflow = 0;
+        for (const label patchi : thePress.ventPatches())
+        {
+            meltOutflow += sum
+            (
+                alphaPhi1.boundaryField()[patchi]
+               *rho1.boundaryField()[patchi]
+            );
+        }
+        reduce(meltOutflow, sumOp<scalar>());
+        meltMassOut += meltOutflow*runTime.deltaTValue();
+    }
+
     // Melt-weighted extrema: only cells holding melt (alpha1 > 0.5)
     const scalarField inMelt(pos0(a1 - 0.5));
     const scalar minT = gMin(T.primitiveField() + (1 - inMelt)*GREAT);
@@ -94,7 +110,8 @@
             << t << tab << meltVolume/cavityVolume << tab
             << meltVolume << tab << cavityVolume << endl;
 
-        meltMassFile() << t << tab << meltMass << endl;
+        meltMassFile()
+            << t << tab << meltMass << tab << meltMassOut << endl;
 
         fieldExtremaFile()
             << t << tab << minT << tab << maxT << tab
