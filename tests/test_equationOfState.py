@@ -3,7 +3,7 @@
 Every model of the equationOfState selection table (Tait, rhoConst,
 perfectGas) is run on a card and compared with closed forms evaluated here in
 numpy, independently of the C++ code.  The Tait closed forms are those of
-/work/shared/REFERENCE.md (two-domain modified Tait).
+the shared REFERENCE.md (two-domain modified Tait).
 
 Tolerances
 - REL_EXACT = 1e-12: the C++ and numpy evaluate the same closed form in

@@ -2,7 +2,7 @@
 
 Every model of the viscosityLaw selection table (Newtonian, powerLaw, Cross,
 CrossWLF) is run on a card and compared with closed forms evaluated here in
-numpy.  The Cross-WLF form is that of /work/shared/REFERENCE.md (with the
+numpy.  The Cross-WLF form is that of the shared REFERENCE.md (with the
 minus sign the seed lost).
 
 Tolerances
