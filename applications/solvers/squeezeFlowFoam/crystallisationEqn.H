@@ -6,38 +6,7 @@ if (crystallisation)
 {
     volScalarField& theta = thetaPtr();
 
-    // Space conservation of the moving mesh: d(V)/dt / V
-    volScalarField::Internal dVdtByV
-    (
-        IOobject("dVdtByV", runTime.timeName(), mesh),
-        mesh,
-        dimensionedScalar(inv(dimTime), Zero)
-    );
-    if (mesh.moving())
-    {
-        dVdtByV.field() =
-            (1.0 - mesh.V0().field()/mesh.V().field())
-           /runTime.deltaTValue();
-    }
-
-    fv::gaussConvectionScheme<scalar> upwindConvection
-    (
-        mesh,
-        phi,
-        tmp<surfaceInterpolationScheme<scalar>>
-        (
-            new upwind<scalar>(mesh, phi)
-        )
-    );
-
-    fvScalarMatrix thetaEqn
-    (
-        fvm::ddt(theta)
-      + upwindConvection.fvmDiv(phi, theta)
-      - fvm::Sp(fvc::div(phi)() + dVdtByV, theta)
-    );
-
-    thetaEqn.solve();
+    carryWithMaterial(theta, phi, dilatation);
 
     const scalar deltaT = runTime.deltaTValue();
     const scalar rDeltaT = 1.0/deltaT;

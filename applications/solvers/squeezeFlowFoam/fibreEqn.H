@@ -6,37 +6,7 @@ if (fibreOrientation)
 {
     volSymmTensorField& A = APtr();
 
-    volScalarField::Internal dVdtByV
-    (
-        IOobject("dVdtByV", runTime.timeName(), mesh),
-        mesh,
-        dimensionedScalar(inv(dimTime), Zero)
-    );
-    if (mesh.moving())
-    {
-        dVdtByV.field() =
-            (1.0 - mesh.V0().field()/mesh.V().field())
-           /runTime.deltaTValue();
-    }
-
-    fv::gaussConvectionScheme<symmTensor> upwindConvection
-    (
-        mesh,
-        phi,
-        tmp<surfaceInterpolationScheme<symmTensor>>
-        (
-            new upwind<symmTensor>(mesh, phi)
-        )
-    );
-
-    fvSymmTensorMatrix AEqn
-    (
-        fvm::ddt(A)
-      + upwindConvection.fvmDiv(phi, A)
-      - fvm::Sp(fvc::div(phi)() + dVdtByV, A)
-    );
-
-    AEqn.solve();
+    carryWithMaterial(A, phi, dilatation);
 
     // L_ij = du_i/dx_j is the transpose of OpenFOAM's grad(U)
     const volTensorField gradUNew(fvc::grad(U));

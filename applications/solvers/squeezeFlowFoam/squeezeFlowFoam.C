@@ -56,6 +56,7 @@ Description
 #include "thermalProperties.H"
 #include "fibreOrientationModel.H"
 #include "coefficients.H"
+#include "materialTransport.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -119,8 +120,17 @@ int main(int argc, char *argv[])
         #include "alphaEqn.H"
         #include "TEqn.H"
 
-        #include "crystallisationEqn.H"
-        #include "fibreEqn.H"
+        // Carried with the material, on the same flux
+        {
+            const tmp<volScalarField::Internal> tdilatation
+            (
+                meshDilatationRate(mesh)
+            );
+            const volScalarField::Internal& dilatation = tdilatation();
+
+            #include "crystallisationEqn.H"
+            #include "fibreEqn.H"
+        }
 
         thePress.updateForce(p, mu, U);
         Info<< "Press: force = " << thePress.force() << " N" << endl;
