@@ -1,0 +1,91 @@
+"""speedAccuracy study of squeezeFlow/stefanFilm (scripts/speedAccuracy,
+interface in scripts/pylib/studies.py).
+
+The planar squeeze film of fixed half-length L = 20 mm, closed at
+V = 1 mm/s from h0 = 2 mm to 1 mm, where F/W = 8 mu V L^3/h^3 is exact
+(see README.md).
+
+level     mesh refinement: 80 x 8 cells times 2^level (8, 16, 32 cells
+          across the gap, the aspect ratio of the tutorial mesh);
+dtFactor  multiplies every time-step limit of system/controlDict: maxCo,
+          maxAlphaCo, maxGapFraction and maxDeltaT (in this creeping flow
+          the Courant numbers are far below 0.5 and the press limit
+          maxGapFraction sets the step, so scaling maxCo alone would change
+          nothing);
+error     relative error of F/W against 8 mu V L^3/h^3 at the end of the
+          closing (h = 1 mm, L/h = 20, the last step with V > 0).
+"""
+
+import pathlib
+import re
+import shutil
+
+import numpy as np
+
+MU = 1e4        # [Pa s], constant/materialProperties
+L = 20e-3       # [m], system/blockMeshDict
+TUTORIAL = pathlib.Path(__file__).resolve().parent
+LIMITS = ["maxCo", "maxAlphaCo", "maxGapFraction", "maxDeltaT"]
+
+
+def load_dat(path):
+    with open(path) as f:
+        names = f.readline().lstrip("#").split()
+    data = np.loadtxt(path, ndmin=2)
+    return {name: data[:, i] for i, name in enumerate(names)}
+
+
+class Study:
+    name = "stefanFilm"
+    refinementRatio = 2
+    defaultDtFactors = [1.0, 0.5]
+    hasMassScaling = False
+    errorSource = "analytic"
+    errorMeasure = ("relative F/W error against 8 mu V L^3/h^3 at "
+                    "h = 1 mm (L/h = 20)")
+
+    def prepare(self, runDir, level, dtFactor, massScaling):
+        runDir = pathlib.Path(runDir)
+        for sub in ["system", "constant"]:
+            shutil.copytree(TUTORIAL / sub, runDir / sub)
+        shutil.copytree(TUTORIAL / "0.orig", runDir / "0")
+        n = 8 * 2 ** level
+        path = runDir / "system" / "blockMeshDict"
+        text = path.read_text()
+        text = re.sub(r"(?m)^nX\s+\d+;", "nX      %d;" % (10 * n), text)
+        text = re.sub(r"(?m)^nGap\s+\d+;", "nGap    %d;" % n, text)
+        path.write_text(text)
+        path = runDir / "system" / "controlDict"
+        text = path.read_text()
+        for key in LIMITS:
+            match = re.search(r"(?m)^%s\s+([^;\s]+);" % key, text)
+            if match is None:
+                raise RuntimeError("stefanFilm study: no %s in %s"
+                                   % (key, path))
+            value = float(match.group(1)) * dtFactor
+            text = (text[:match.start(1)] + "%.12g" % value
+                    + text[match.end(1):])
+        # write only at the end: the study reads postProcessing
+        text = re.sub(r"(?m)^writeInterval\s+[^;]*;", "writeInterval 1;",
+                      text)
+        path.write_text(text)
+
+    def run(self, runDir, timing):
+        timing.run(["blockMesh"], runDir)
+        timing.run(["squeezeFlowFoam"], runDir)
+
+    def measure(self, runDir):
+        runDir = pathlib.Path(runDir)
+        d = load_dat(runDir / "postProcessing" / "pressForce" / "0"
+                     / "pressForce.dat")
+        moving = np.nonzero(d["velocity"] > 0)[0]
+        i = moving[-1]
+        exact = 8 * MU * d["velocity"][i] * L ** 3 / d["gap"][i] ** 3
+        log = (runDir / "log.squeezeFlowFoam").read_text()
+        cells = int(re.search(r"nCells: (\d+)",
+                              (runDir / "log.blockMesh").read_text())
+                    .group(1))
+        return {"cells": cells,
+                "steps": len(re.findall(r"(?m)^Time = ", log)),
+                "quantity": float(d["force"][i]),
+                "error": float(abs(d["force"][i] / exact - 1))}
