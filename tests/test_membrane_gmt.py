@@ -20,7 +20,8 @@ import pytest
 from conftest import REPO
 from test_membrane_inflation import (
     CROSS_WLF, H0, read_area_scalar, read_faces, read_labels, read_points,
-    mesh_and_run, polygon_area, square_case, viscous_stretch_case)
+    mesh_and_run, polygon_area, square_case,
+    crystallising_blend_case)
 
 CARD = REPO / "etc" / "materials" / "PA6GF47"
 
@@ -215,25 +216,7 @@ def test_molten_strain_frozen_at_onset(tmp_path, foam_env):
     while crystallising isothermally, X = 1 - exp(-(K t)^n): Emolten is
     the strain at the onset t_on, X(t_on) = solidOnsetX = 0.01."""
     Kmax, n = 5.0, 2.0
-    card = ("hyperelastic { model MooneyRivlin; MooneyRivlinCoeffs "
-            "{ C10 1e5; C01 2e4; } }\n"
-            "thermal { Cp constant 1200; kappa constant 0.4; "
-            "kappaThickness constant 0.35; emissivity 0.9; }\n"
-            "crystallisation { model Nakamura; NakamuraCoeffs { n %g; "
-            "dH 0; Kmax %g; Tmax 533.15; D 30; } }\n" % (n, Kmax))
-    case, rate, lam = viscous_stretch_case(
-        tmp_path, "frozen", "blend",
-        "heat { nLayers 1; hConvection 0; radiation false; "
-        "crystallisation true; }\n", card_extra=card,
-        fields={"T": "dimensions [0 0 0 1 0 0 0];\n"
-                     "internalField uniform 533.15;\n"
-                     "boundaryField { edges { type zeroGradient; } }\n"})
-    mp = case / "constant" / "materialProperties"
-    text = mp.read_text()
-    first = text.index("hyperelastic {")
-    second = text.index("hyperelastic {", first + 1)
-    end = text.index("}\n", text.index("}", second) + 1) + 2
-    mp.write_text(text[:second] + text[end:])
+    case, rate, lam = crystallising_blend_case(tmp_path, "frozen", Kmax, n)
     # all the nodes follow the edge: homogeneous, as in the test above
     mem = case / "constant" / "membraneProperties"
     mem.write_text(mem.read_text().replace(

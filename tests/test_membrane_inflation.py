@@ -611,11 +611,10 @@ def test_viscous_equibiaxial(tmp_path, foam_env):
     assert np.allclose(h, H0 / lam**2, rtol=1e-3)
 
 
-def test_blend_equibiaxial(tmp_path, foam_env):
-    """GMT blend sigma = X sigma_solid + (1 - X) sigma_melt (seed 1): the
-    same stretch with the sheet crystallising isothermally at the peak of
-    its Ziabicki rate; X from the written field."""
-    Kmax, n = 5.0, 2.0
+def crystallising_blend_case(tmp_path, name, Kmax=5.0, n=2.0):
+    """The equibiaxial stretch case with the blend sheet model,
+    crystallising isothermally at the peak of its Ziabicki rate (T = Tmax
+    = 533.15 K, X = 1 - exp(-(Kmax t)^n)).  Returns (case, rate, lam)."""
     card = ("hyperelastic { model MooneyRivlin; MooneyRivlinCoeffs "
             "{ C10 1e5; C01 2e4; } }\n"
             "thermal { Cp constant 1200; kappa constant 0.4; "
@@ -623,7 +622,7 @@ def test_blend_equibiaxial(tmp_path, foam_env):
             "crystallisation { model Nakamura; NakamuraCoeffs { n %g; "
             "dH 0; Kmax %g; Tmax 533.15; D 30; } }\n" % (n, Kmax))
     case, rate, lam = viscous_stretch_case(
-        tmp_path, "blend", "blend",
+        tmp_path, name, "blend",
         "heat { nLayers 1; hConvection 0; radiation false; "
         "crystallisation true; }\n", card_extra=card,
         fields={"T": "dimensions [0 0 0 1 0 0 0];\n"
@@ -636,6 +635,15 @@ def test_blend_equibiaxial(tmp_path, foam_env):
     second = text.index("hyperelastic {", first + 1)
     end = text.index("}\n", text.index("}", second) + 1) + 2
     mp.write_text(text[:second] + text[end:])
+    return case, rate, lam
+
+
+def test_blend_equibiaxial(tmp_path, foam_env):
+    """GMT blend sigma = X sigma_solid + (1 - X) sigma_melt (seed 1): the
+    same stretch with the sheet crystallising isothermally at the peak of
+    its Ziabicki rate; X from the written field."""
+    Kmax, n = 5.0, 2.0
+    case, rate, lam = crystallising_blend_case(tmp_path, "blend", Kmax, n)
     log = mesh_and_run(foam_env, case)
     assert "model blend" in log
     X = read_area_scalar(case / "0.2" / "X", 36)
