@@ -84,16 +84,7 @@ void Foam::materialCurves::writeEquationOfState
     const scalar Tmax = formFlow::readPositiveCoeff(dict, "Tmax", 600);
     const label nT = formFlow::readCount(dict, "points", 121, 2);
 
-    if (!(Tmax > Tmin))
-    {
-        formFlow::badCoeff
-        (
-            dict,
-            "Tmax",
-            "must be > Tmin = " + Foam::name(Tmin)
-          + ", found " + Foam::name(Tmax)
-        );
-    }
+    formFlow::checkAbove(dict, "Tmax", Tmax, "Tmin", Tmin);
 
     // Density, compressibility and bulk modulus
     {

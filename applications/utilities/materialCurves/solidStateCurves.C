@@ -80,16 +80,7 @@ void Foam::materialCurves::writeSolidState
 
     const scalar lMin = formFlow::readPositiveCoeff(dict, "stretchMin", 0.9);
     const scalar lMax = formFlow::readPositiveCoeff(dict, "stretchMax", 1.1);
-    if (!(lMax > lMin))
-    {
-        formFlow::badCoeff
-        (
-            dict,
-            "stretchMax",
-            "must be > stretchMin = " + Foam::name(lMin)
-          + ", found " + Foam::name(lMax)
-        );
-    }
+    formFlow::checkAbove(dict, "stretchMax", lMax, "stretchMin", lMin);
     const label nPoints = formFlow::readCount(dict, "points", 41, 2);
 
     const tensor Fmolten

@@ -53,13 +53,7 @@ void Foam::materialCurves::writeThermal
 
     const scalar Tmin = formFlow::readPositiveCoeff(dict, "Tmin", 300);
     const scalar Tmax = formFlow::readPositiveCoeff(dict, "Tmax", 600);
-    if (!(Tmax > Tmin))
-    {
-        formFlow::badCoeff
-        (
-            dict, "Tmax", "must be > Tmin = " + Foam::name(Tmin)
-        );
-    }
+    formFlow::checkAbove(dict, "Tmax", Tmax, "Tmin", Tmin);
 
     const label points = formFlow::readCount(dict, "points", 61, 2);
 

@@ -70,26 +70,8 @@ void Foam::materialCurves::writeViscosity
     const scalar Tmax = formFlow::readPositiveCoeff(dict, "Tmax", 620);
     const label nT = formFlow::readCount(dict, "TPoints", 221, 2);
 
-    if (!(gdMax > gdMin))
-    {
-        formFlow::badCoeff
-        (
-            dict,
-            "shearRateMax",
-            "must be > shearRateMin = " + Foam::name(gdMin)
-          + ", found " + Foam::name(gdMax)
-        );
-    }
-    if (!(Tmax > Tmin))
-    {
-        formFlow::badCoeff
-        (
-            dict,
-            "Tmax",
-            "must be > Tmin = " + Foam::name(Tmin)
-          + ", found " + Foam::name(Tmax)
-        );
-    }
+    formFlow::checkAbove(dict, "shearRateMax", gdMax, "shearRateMin", gdMin);
+    formFlow::checkAbove(dict, "Tmax", Tmax, "Tmin", Tmin);
 
     // Flow curves, log-spaced shear rates
     {

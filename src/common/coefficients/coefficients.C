@@ -100,6 +100,28 @@ void Foam::formFlow::badCoeff
 }
 
 
+void Foam::formFlow::checkAbove
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar value,
+    const word& lowerKey,
+    const scalar lower
+)
+{
+    if (!(value > lower))
+    {
+        badCoeff
+        (
+            dict,
+            key,
+            "must be > " + lowerKey + " = " + Foam::name(lower)
+          + ", found " + Foam::name(value)
+        );
+    }
+}
+
+
 Foam::scalar Foam::formFlow::readCoeff
 (
     const dictionary& dict,

@@ -129,6 +129,17 @@ scalarList readPositiveScalarList
     const scalarList& deflt
 );
 
+//- Stop with a FatalIOError naming dict and key unless value > lower,
+//  the value of the entry lowerKey (a range maximum above its minimum)
+void checkAbove
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar value,
+    const word& lowerKey,
+    const scalar lower
+);
+
 //- Stop with a FatalIOError naming dict and key
 void badCoeff
 (
