@@ -1064,7 +1064,10 @@ def test_crystallisation_on_sheet(tmp_path, foam_env, dH):
 # Bad input ----------------------------------------------------------------
 
 def test_bad_no_clamp(tmp_path, foam_env):
-    case = square_case(tmp_path, "noClamp", "clampedPatches ();\n")
+    # an unclamped sheet is allowed (issue 5: it rests on its tools), but
+    # not volume control, whose enclosed volume needs the clamped edge
+    case = square_case(tmp_path, "noClamp", "clampedPatches ();\n"
+                       "volume table ((0 0) (1 1e-6));\n")
     log = mesh_and_run(foam_env, case, expect_fail=True)
     assert "FOAM FATAL IO ERROR" in log
     assert "membraneProperties" in log and "clampedPatches" in log

@@ -479,7 +479,7 @@ if (snapThroughWindow < 1)
         << "Entry snapThroughWindow must be >= 1"
         << exit(FatalIOError);
 }
-scalar snapV0 = sheet.enclosedVolume();
+scalar snapV0 = sheet.hasClamp() ? sheet.enclosedVolume() : 0;
 scalar snapP0 = sheet.pressure();
 scalar snapT0 = runTime.value();
 scalar snapKmax = 0;

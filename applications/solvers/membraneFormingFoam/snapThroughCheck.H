@@ -16,7 +16,11 @@
 // passed a pressure maximum.  Armed (and the largest stiffness recorded)
 // only while the loading is quasi-static.  Reported once, as a warning
 // with the time.
-if (!volumeControl && nSteps % snapThroughWindow == 0)
+if
+(
+    !volumeControl && sheet.hasClamp()
+ && nSteps % snapThroughWindow == 0
+)
 {
     const scalar V = sheet.enclosedVolume();
     const scalar p = sheet.pressure();

@@ -51,6 +51,13 @@ Foam::membraneSheet::solidLawNames
     { solidLawType::solidState, "solidState" },
 });
 
+const Foam::Enum<Foam::membraneSheet::contactOffsetType>
+Foam::membraneSheet::contactOffsetNames
+({
+    { contactOffsetType::none, "none" },
+    { contactOffsetType::halfThickness, "halfThickness" },
+});
+
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -177,14 +184,9 @@ void Foam::membraneSheet::findClamped()
     Info<< "Clamped nodes: " << nClamped << " of " << meshPoints.size()
         << endl;
 
-    if (nClamped == 0)
-    {
-        FatalIOErrorInFunction(dict_)
-            << "No node of the sheet is clamped: entries clampedPatches "
-            << patchNames << " and clampedPointZones " << zoneNames
-            << " select no point of the faMesh patch"
-            << exit(FatalIOError);
-    }
+    // An unclamped sheet rests on or hangs from the tools (checked in the
+    // constructor, once the tools are read)
+    hasClamp_ = (nClamped > 0);
 }
 
 
@@ -741,6 +743,14 @@ void Foam::membraneSheet::calcForces(const scalar t)
         fExt_ += m_*g_;
     }
 
+    // Plane strain: the constraint carries the forces along its direction
+    if (planeStrain_)
+    {
+        const vector& e = planeStrainDir_;
+        fInt_ -= (fInt_ & e)*e;
+        fExt_ -= (fExt_ & e)*e;
+    }
+
     // Volume swept from the reference position
     enclosedVolume_ = V - referenceVolume_;
 }
@@ -751,6 +761,193 @@ bool Foam::membraneSheet::stuck(const label i) const
     return
         nodeTool_[i] >= 0
      && tools_[nodeTool_[i]].law() == rigidTool::contactLaw::perfectStick;
+}
+
+
+void Foam::membraneSheet::contact
+(
+    const label i,
+    const label k,
+    const point& xs,
+    const vector& n,
+    const scalar o,
+    const label k0,
+    const scalar t,
+    const scalar dt,
+    const scalar dtn,
+    const pointField& xOld
+)
+{
+    const rigidTool& tool = tools_[k];
+
+    // In contact: the velocity corrected by the contact law, then the
+    // position made consistent with it (x = x_old + dt v), on or outside
+    // the tool's tangent plane moved out by the offset o
+    const vector vTool =
+        (tool.displacement(t) - tool.displacement(t - dt))/dt;
+    const vector vRel = v_[i] - vTool;
+    const scalar vn = vRel & n;
+    vector vNew = v_[i];
+
+    if (vn < 0)
+    {
+        const vector vt = vRel - vn*n;
+        const scalar magVt = mag(vt);
+
+        switch (tool.law())
+        {
+            case rigidTool::contactLaw::perfectStick:
+            {
+                vNew = vTool;
+                break;
+            }
+            case rigidTool::contactLaw::frictionless:
+            {
+                vNew = vTool + vt;
+                break;
+            }
+            case rigidTool::contactLaw::Coulomb:
+            {
+                const scalar dvt = tool.mu()*mag(vn);
+                if (magVt <= dvt)
+                {
+                    vNew = vTool;
+                }
+                else
+                {
+                    vNew = vTool + vt*(1 - dvt/magVt);
+                }
+                break;
+            }
+        }
+    }
+    else if (tool.law() == rigidTool::contactLaw::perfectStick)
+    {
+        vNew = vTool;
+    }
+
+    point xNew = xOld[i] + dt*vNew;
+    const scalar dNew = ((xNew - xs) & n) - o;
+    if (dNew < 0)
+    {
+        xNew -= dNew*n;
+    }
+    x_[i] = xNew;
+
+    if (tool.law() == rigidTool::contactLaw::perfectStick)
+    {
+        stickPosition_[i] = x_[i] - tool.displacement(t);
+    }
+
+    // Work of the contact force m (vNew - v)/dt_n over the corrected
+    // displacement (zero for a normal impulse on a node sliding on a
+    // fixed tool)
+    contactWork_ += (m_[i]/dtn)*((vNew - v_[i]) & (x_[i] - xOld[i]));
+
+    // A node arriving on the tool: the perfectly plastic impact
+    // dissipates m |dv|^2/2 (a node already in contact does not: its
+    // predicted velocity into the tool is the discrete form of the
+    // contact force, whose work is counted above)
+    if (k0 < 0)
+    {
+        dissipatedEnergy_ += 0.5*m_[i]*magSqr(vNew - v_[i]);
+    }
+    v_[i] = vNew;
+    nodeTool_[i] = k;
+    nodeContactNormal_[i] = n;
+
+    if (nodeContactTime_[i] < 0)
+    {
+        nodeContactTime_[i] = t;
+    }
+}
+
+
+void Foam::membraneSheet::squeeze
+(
+    const label i,
+    const label kA,
+    const label kB,
+    const point& xsA,
+    const point& xsB,
+    const vector& nA,
+    const vector& nB,
+    const label k0,
+    const scalar t,
+    const scalar dt,
+    const scalar dtn,
+    const pointField& xOld
+)
+{
+    const rigidTool& toolA = tools_[kA];
+    const rigidTool& toolB = tools_[kB];
+
+    // The mean normal, out of A towards B, and the mid-plane
+    vector nm = nA - nB;
+    nm /= max(mag(nm), VSMALL);
+    const point xm = 0.5*(xsA + xsB);
+
+    const vector vA =
+        (toolA.displacement(t) - toolA.displacement(t - dt))/dt;
+    const vector vB =
+        (toolB.displacement(t) - toolB.displacement(t - dt))/dt;
+    const vector vMean = 0.5*(vA + vB);
+
+    // Normal velocity: the mean of the tools'; tangential velocity
+    // relative to the tools' mean by tool A's contact law, the normal
+    // impulse being the change of the normal velocity
+    const vector vRel = v_[i] - vMean;
+    const scalar vn = vRel & nm;
+    const vector vt = vRel - vn*nm;
+    const scalar magVt = mag(vt);
+    vector vNew = vMean + vt;
+
+    switch (toolA.law())
+    {
+        case rigidTool::contactLaw::perfectStick:
+        {
+            vNew = vMean;
+            break;
+        }
+        case rigidTool::contactLaw::frictionless:
+        {
+            break;
+        }
+        case rigidTool::contactLaw::Coulomb:
+        {
+            const scalar dvt = toolA.mu()*mag(vn);
+            vNew = magVt <= dvt ? vMean : vMean + vt*(1 - dvt/magVt);
+            break;
+        }
+    }
+
+    // Position: the tangential motion of the step, normally on the
+    // mid-plane
+    point xNew = xOld[i] + dt*vNew;
+    xNew -= ((xNew - xm) & nm)*nm;
+    x_[i] = xNew;
+
+    if (toolA.law() == rigidTool::contactLaw::perfectStick)
+    {
+        stickPosition_[i] = x_[i] - toolA.displacement(t);
+    }
+
+    contactWork_ += (m_[i]/dtn)*((vNew - v_[i]) & (x_[i] - xOld[i]));
+    if (k0 < 0)
+    {
+        dissipatedEnergy_ += 0.5*m_[i]*magSqr(vNew - v_[i]);
+    }
+    v_[i] = vNew;
+
+    nodeTool_[i] = kA;
+    nodeContactNormal_[i] = nA;
+    nodeTool2_[i] = kB;
+    nodeContactNormal2_[i] = nB;
+    if (nodeContactTime_[i] < 0)
+    {
+        nodeContactTime_[i] = t;
+    }
+    ++nSqueezed_;
 }
 
 
@@ -767,8 +964,20 @@ void Foam::membraneSheet::applyTools
         return;
     }
 
+    // Distance kept between each node's mid-surface and the tools
+    scalarField offset(x_.size(), 0);
+    if (contactOffset_ == contactOffsetType::halfThickness)
+    {
+        offset = 0.5*nodeThickness();
+    }
+
+    nodeTool2_ = -1;
+    nSqueezed_ = 0;
+
     forAll(x_, i)
     {
+        const scalar o = offset[i];
+
         // A clamped node does not move with a tool, but touches it
         if (clamped_[i])
         {
@@ -780,7 +989,7 @@ void Foam::membraneSheet::applyTools
                 if
                 (
                     tools_[k].nearest(x_[i], t, xs, n)
-                 && ((x_[i] - xs) & n) <= contactTolerance_
+                 && ((x_[i] - xs) & n) - o <= contactTolerance_
                 )
                 {
                     nodeTool_[i] = k;
@@ -797,7 +1006,8 @@ void Foam::membraneSheet::applyTools
 
         const label k0 = nodeTool_[i];
 
-        // A stuck node follows its tool
+        // A stuck node follows its tool; with an offset, squeezed when
+        // another tool facing it comes closer than the node's thickness
         if
         (
             k0 >= 0
@@ -808,112 +1018,182 @@ void Foam::membraneSheet::applyTools
             const rigidTool& tool = tools_[k0];
             x_[i] = stickPosition_[i] + tool.displacement(t);
             v_[i] = (tool.displacement(t) - tool.displacement(t - dt))/dt;
+
+            if (o > 0)
+            {
+                point xsA;
+                vector nA;
+                if (tool.nearest(x_[i], t, xsA, nA))
+                {
+                    forAll(tools_, k)
+                    {
+                        point xs;
+                        vector n;
+                        if
+                        (
+                            k != k0
+                         && tools_[k].nearest(x_[i], t, xs, n)
+                         && ((x_[i] - xs) & n) - o <= contactTolerance_
+                         && (n & nA) < 0
+                        )
+                        {
+                            squeeze
+                            (
+                                i, k0, k, xsA, xs, nA, n, k0,
+                                t, dt, dtn, xOld
+                            );
+                            break;
+                        }
+                    }
+                }
+            }
             continue;
         }
 
         nodeTool_[i] = -1;
 
+        // The tools the node touches (within the offset), the deepest
+        // first
+        label kA = -1;
+        label kB = -1;
+        point xsA(Zero), xsB(Zero);
+        vector nA(Zero), nB(Zero);
+        scalar dA = GREAT;
+        scalar dB = GREAT;
+
         forAll(tools_, k)
         {
-            const rigidTool& tool = tools_[k];
-
             point xs;
             vector n;
-            if (!tool.nearest(x_[i], t, xs, n))
+            if (!tools_[k].nearest(x_[i], t, xs, n))
             {
                 continue;
             }
 
-            const scalar dn = (x_[i] - xs) & n;
+            const scalar dn = ((x_[i] - xs) & n) - o;
             if (dn > contactTolerance_)
             {
                 continue;
             }
 
-            // In contact: the velocity corrected by the contact law, then
-            // the position made consistent with it (x = x_old + dt v),
-            // on or outside the tool's tangent plane
-            const vector vTool =
-                (tool.displacement(t) - tool.displacement(t - dt))/dt;
-            const vector vRel = v_[i] - vTool;
-            const scalar vn = vRel & n;
-            vector vNew = v_[i];
-
-            if (vn < 0)
+            // Without an offset: the first tool touched, as before
+            if (contactOffset_ == contactOffsetType::none)
             {
-                const vector vt = vRel - vn*n;
-                const scalar magVt = mag(vt);
-
-                switch (tool.law())
-                {
-                    case rigidTool::contactLaw::perfectStick:
-                    {
-                        vNew = vTool;
-                        break;
-                    }
-                    case rigidTool::contactLaw::frictionless:
-                    {
-                        vNew = vTool + vt;
-                        break;
-                    }
-                    case rigidTool::contactLaw::Coulomb:
-                    {
-                        const scalar dvt = tool.mu()*mag(vn);
-                        if (magVt <= dvt)
-                        {
-                            vNew = vTool;
-                        }
-                        else
-                        {
-                            vNew = vTool + vt*(1 - dvt/magVt);
-                        }
-                        break;
-                    }
-                }
-            }
-            else if (tool.law() == rigidTool::contactLaw::perfectStick)
-            {
-                vNew = vTool;
+                kA = k;
+                xsA = xs;
+                nA = n;
+                break;
             }
 
-            point xNew = xOld[i] + dt*vNew;
-            const scalar dNew = (xNew - xs) & n;
-            if (dNew < 0)
+            if (dn < dA)
             {
-                xNew -= dNew*n;
+                kB = kA;
+                xsB = xsA;
+                nB = nA;
+                dB = dA;
+                kA = k;
+                xsA = xs;
+                nA = n;
+                dA = dn;
             }
-            x_[i] = xNew;
-
-            if (tool.law() == rigidTool::contactLaw::perfectStick)
+            else if (dn < dB)
             {
-                stickPosition_[i] = x_[i] - tool.displacement(t);
+                kB = k;
+                xsB = xs;
+                nB = n;
+                dB = dn;
             }
+        }
 
-            // Work of the contact force m (vNew - v)/dt_n over the
-            // corrected displacement (zero for a normal impulse on a node
-            // sliding on a fixed tool)
-            contactWork_ +=
-                (m_[i]/dtn)*((vNew - v_[i]) & (x_[i] - xOld[i]));
+        if (kA < 0)
+        {
+            continue;
+        }
 
-            // A node arriving on the tool: the perfectly plastic impact
-            // dissipates m |dv|^2/2 (a node already in contact does not:
-            // its predicted velocity into the tool is the discrete form
-            // of the contact force, whose work is counted above)
-            if (k0 < 0)
+        // Two tools facing each other closer than the node's thickness:
+        // midway between them
+        if
+        (
+            kB >= 0
+         && o > 0
+         && (nA & nB) < 0
+         && ((xsB - xsA) & nA) < 2*o + contactTolerance_
+        )
+        {
+            squeeze(i, kA, kB, xsA, xsB, nA, nB, k0, t, dt, dtn, xOld);
+            continue;
+        }
+
+        contact(i, kA, xsA, nA, o, k0, t, dt, dtn, xOld);
+
+        // Still within the offset of the second tool
+        if (kB >= 0 && !stuck(i))
+        {
+            point xs;
+            vector n;
+            if
+            (
+                tools_[kB].nearest(x_[i], t, xs, n)
+             && ((x_[i] - xs) & n) - o <= contactTolerance_
+            )
             {
-                dissipatedEnergy_ += 0.5*m_[i]*magSqr(vNew - v_[i]);
+                const vector nFirst = nodeContactNormal_[i];
+                contact(i, kB, xs, n, o, kA, t, dt, dtn, xOld);
+                nodeTool_[i] = kA;
+                nodeContactNormal_[i] = nFirst;
+                nodeTool2_[i] = kB;
+                nodeContactNormal2_[i] = n;
             }
-            v_[i] = vNew;
-            nodeTool_[i] = k;
-            nodeContactNormal_[i] = n;
-
-            if (nodeContactTime_[i] < 0)
-            {
-                nodeContactTime_[i] = t;
-            }
-            break;
         }
     }
+
+    // Report the squeezed nodes: the first, then every new maximum of
+    // the run (at most one line per node)
+    if (nSqueezed_ > nSqueezedReported_)
+    {
+        Info<< "Time " << t << " s: " << nSqueezed_ << " node"
+            << (nSqueezed_ > 1 ? "s" : "") << " squeezed between two "
+            << "tools closer than their thickness, placed midway" << endl;
+        nSqueezedReported_ = nSqueezed_;
+    }
+}
+
+
+void Foam::membraneSheet::applyPlaneStrain()
+{
+    if (!planeStrain_)
+    {
+        return;
+    }
+
+    const vector& e = planeStrainDir_;
+    forAll(x_, i)
+    {
+        x_[i] -= ((x_[i] - X0_[i]) & e)*e;
+        v_[i] -= (v_[i] & e)*e;
+    }
+}
+
+
+Foam::tmp<Foam::scalarField> Foam::membraneSheet::nodeThickness() const
+{
+    const scalarField hFace(faceThickness());
+    tmp<scalarField> thNode(new scalarField(x_.size(), 0));
+    scalarField& hNode = thNode.ref();
+    scalarField wNode(x_.size(), 0);
+    forAll(triPoints_, ti)
+    {
+        const scalar wt =
+            triWeight_[ti]*triA0_[ti]
+           *Foam::sqrt(max(det(triC_[ti]), VSMALL));
+        for (const label a : triPoints_[ti])
+        {
+            hNode[a] += wt*hFace[triFace_[ti]];
+            wNode[a] += wt;
+        }
+    }
+    hNode /= max(wNode, VSMALL);
+    return thNode;
 }
 
 
@@ -1021,6 +1301,20 @@ Foam::membraneSheet::membraneSheet
     clampedStretch_(),
     clampedCentre_(Zero),
     tools_(),
+    contactOffset_
+    (
+        contactOffsetNames.getOrDefault
+        (
+            "contactOffset",
+            dict,
+            contactOffsetType::none
+        )
+    ),
+    planeStrain_(false),
+    planeStrainDir_(Zero),
+    hasClamp_(false),
+    nSqueezed_(0),
+    nSqueezedReported_(0),
     X0_(aMesh.patch().localPoints()),
     x_(X0_),
     v_(X0_.size(), Zero),
@@ -1031,6 +1325,8 @@ Foam::membraneSheet::membraneSheet
     stickPosition_(X0_.size(), Zero),
     nodeContactTime_(X0_.size(), -1),
     nodeContactNormal_(X0_.size(), Zero),
+    nodeTool2_(X0_.size(), -1),
+    nodeContactNormal2_(X0_.size(), Zero),
     faceT_(aMesh.nFaces(), T),
     faceX_(aMesh.nFaces(), 0),
     faceJ_(aMesh.nFaces(), 1),
@@ -1130,6 +1426,47 @@ Foam::membraneSheet::membraneSheet
     findOppositePoints();
     findClamped();
 
+    if (dict.found("planeStrainDirection"))
+    {
+        const vector e(dict.get<vector>("planeStrainDirection"));
+        if (!(mag(e) > VSMALL))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry planeStrainDirection " << e << " of "
+                << dict.name() << " must be a non-zero vector (the "
+                << "direction in which the nodes do not move)"
+                << exit(FatalIOError);
+        }
+        planeStrain_ = true;
+        planeStrainDir_ = e/mag(e);
+    }
+    Info<< "    planeStrainDirection "
+        << (planeStrain_ ? "" : "none (default)");
+    if (planeStrain_)
+    {
+        Info<< planeStrainDir_;
+    }
+    Info<< nl
+        << "    contactOffset " << contactOffsetNames[contactOffset_]
+        << (dict.found("contactOffset") ? "" : " (default)") << endl;
+
+    if (!hasClamp_ && dict.found("clampedStretch"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry clampedStretch of " << dict.name() << " stretches the"
+            << " clamped edge, but no node is clamped (entries "
+            << "clampedPatches, clampedPointZones)" << exit(FatalIOError);
+    }
+    if (!hasClamp_ && volume_.valid())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry volume of " << dict.name() << " (volume control) "
+            << "needs the enclosed volume, which is swept from the clamped"
+            << " edge, but no node is clamped (entries clampedPatches, "
+            << "clampedPointZones): use pressure control"
+            << exit(FatalIOError);
+    }
+
     if (dict.found("clampedStretch"))
     {
         clampedStretch_ = Function1<scalar>::New("clampedStretch", dict);
@@ -1161,6 +1498,22 @@ Foam::membraneSheet::membraneSheet
                     new rigidTool(e.keyword(), e.dict(), mesh.time())
                 );
             }
+        }
+    }
+
+    if (!hasClamp_)
+    {
+        if (tools_.empty())
+        {
+            WarningInFunction
+                << "No node of the sheet is clamped and there is no tool "
+                << "(entry tools of " << dict.name() << "): the sheet is "
+                << "free and moves as a body under its loads" << endl;
+        }
+        else
+        {
+            Info<< "Unclamped sheet: it rests on or hangs from its "
+                << tools_.size() << " tool(s); no enclosed volume" << endl;
         }
     }
 
@@ -1304,7 +1657,9 @@ void Foam::membraneSheet::evolve(const scalar t, const scalar dt)
         x_[i] += dt*v_[i];
     }
 
+    applyPlaneStrain();
     applyTools(t + dt, dt, dtn, xOld);
+    applyPlaneStrain();
 
     // Damping dissipation with the velocities after the contact
     // corrections: c m |v^n|^2 dt_n, v^n = (v^(n-1/2) + v^(n+1/2))/2
@@ -1508,6 +1863,20 @@ Foam::membraneSheet::faceMoltenStrain() const
 }
 
 
+Foam::scalar Foam::membraneSheet::enclosedVolume() const
+{
+    if (!hasClamp_)
+    {
+        FatalErrorInFunction
+            << "The enclosed volume is that swept from the clamped edge: "
+            << "no node of the sheet is clamped (entries clampedPatches, "
+            << "clampedPointZones of " << dict_.name() << ")"
+            << exit(FatalError);
+    }
+    return enclosedVolume_;
+}
+
+
 Foam::scalar Foam::membraneSheet::maxDisplacement() const
 {
     return max(mag(x_ - X0_));
@@ -1567,17 +1936,21 @@ void Foam::membraneSheet::faceContactHeat
         const vector nf = f.areaNormal(x_);
 
         for (const label a : f)
+        for (label second = 0; second < 2; ++second)
         {
-            const label k = nodeTool_[a];
+            // The node's tool, and a second one (squeezed between two)
+            const label k = second ? nodeTool2_[a] : nodeTool_[a];
             if (k < 0)
             {
                 continue;
             }
+            const vector& nc =
+                second ? nodeContactNormal2_[a] : nodeContactNormal_[a];
             const scalar hc = tools_[k].heatTransferCoeff()/f.size();
 
             // The tool's outward normal faces the sheet: against the face
             // normal, the tool is on the +n side
-            if ((nodeContactNormal_[a] & nf) < 0)
+            if ((nc & nf) < 0)
             {
                 fPlus[facei] += 1.0/f.size();
                 hPlus[facei] += hc;

@@ -103,6 +103,30 @@ Description
     a node that would end the step inside a tool is put back on its
     surface and its velocity is corrected by the tool's contact law.
 
+    Contact offset (entry contactOffset, default none): with
+    halfThickness the tools keep every node's mid-surface at half its
+    current thickness (the area-weighted average of the adjacent faces)
+    from their surface, on the side the node approaches from (outside the
+    tool).  A node within the offset of two tools facing each other
+    (opposed normals) whose gap is below the node's thickness is placed
+    midway between the two surfaces, with the mean normal velocity of the
+    tools (no oscillation between them); the number of such squeezed
+    nodes is reported in the log when it first rises above zero, at every
+    new maximum, and when it returns to zero.
+
+    Plane strain (entry planeStrainDirection, a vector, default none):
+    the component along that (unit) direction is removed from the
+    velocity and the displacement of every node after every update, so
+    that a strip one face wide along it is a plane-strain cross-section
+    (lambda2 = 1 along it).
+
+    Unclamped sheets: without a clamped node (clampedPatches and
+    clampedPointZones empty or absent) the sheet may rest on or hang from
+    its tools; without tools it is free (a warning).  The enclosed volume
+    (defined by the clamped edge) is then undefined: volume control
+    (entry volume) and clampedStretch stop with an error, the monitor
+    writes 0 in the enclosedVolume column and enclosedVolume() stops.
+
 SourceFiles
     membraneSheet.C
     membraneSheetIO.C
@@ -172,6 +196,16 @@ public:
 
         //- Names of the solid laws
         static const Enum<solidLawType> solidLawNames;
+
+        //- Distance kept by the tools from the mid-surface
+        enum class contactOffsetType
+        {
+            none,           //!< the mid-surface touches the tools
+            halfThickness   //!< half the current node thickness
+        };
+
+        //- Names of the contact offsets
+        static const Enum<contactOffsetType> contactOffsetNames;
 
 
 private:
@@ -253,6 +287,24 @@ private:
         //- Rigid tools
         PtrList<rigidTool> tools_;
 
+        //- Distance of the mid-surface from the tools
+        const contactOffsetType contactOffset_;
+
+        //- Plane strain: remove the motion along planeStrainDir_
+        bool planeStrain_;
+
+        //- Unit direction of no motion (planeStrain_)
+        vector planeStrainDir_;
+
+        //- Is any node clamped?
+        bool hasClamp_;
+
+        //- Nodes squeezed between two tools in the last step
+        label nSqueezed_;
+
+        //- Largest number of squeezed nodes reported so far
+        label nSqueezedReported_;
+
 
         // Nodes (local points of the faMesh patch)
 
@@ -294,6 +346,11 @@ private:
 
             //- Outward tool normal at the contact point of each node
             vectorField nodeContactNormal_;
+
+            //- Second tool in contact with each node (-1: none), e.g.
+            //  a node squeezed between two tools, and its normal
+            labelList nodeTool2_;
+            vectorField nodeContactNormal2_;
 
 
         // Triangles
@@ -483,6 +540,51 @@ private:
         //- Current unit normal of every node (area weighted)
         tmp<vectorField> nodeNormals() const;
 
+        //- Current thickness of every node [m]: the average of the
+        //  adjacent faces, weighted by their deformed area
+        tmp<scalarField> nodeThickness() const;
+
+        //- Remove the motion along the plane-strain direction
+        void applyPlaneStrain();
+
+        //- Contact of node i with tool k (nearest point xs, normal n) at
+        //  the offset o [m]: velocity corrected by the contact law, the
+        //  position made consistent (x = xOld + dt v) and kept at o
+        //  outside the surface; k0 the node's tool before the step
+        void contact
+        (
+            const label i,
+            const label k,
+            const point& xs,
+            const vector& n,
+            const scalar o,
+            const label k0,
+            const scalar t,
+            const scalar dt,
+            const scalar dtn,
+            const pointField& xOld
+        );
+
+        //- Node i squeezed between tools kA and kB (nearest points xsA,
+        //  xsB, normals nA, nB, facing each other): placed midway, with
+        //  the tools' mean normal velocity and the tangential velocity of
+        //  tool kA's contact law
+        void squeeze
+        (
+            const label i,
+            const label kA,
+            const label kB,
+            const point& xsA,
+            const point& xsB,
+            const vector& nA,
+            const vector& nB,
+            const label k0,
+            const scalar t,
+            const scalar dt,
+            const scalar dtn,
+            const pointField& xOld
+        );
+
 public:
 
     //- Runtime type information
@@ -593,10 +695,27 @@ public:
                 return contactWork_;
             }
 
-            //- Enclosed volume [m^3]
-            scalar enclosedVolume() const
+            //- Enclosed volume [m^3] (the sheet must be clamped)
+            scalar enclosedVolume() const;
+
+            //- Is any node clamped?  (else: resting on or hanging from
+            //  the tools; no enclosed volume)
+            bool hasClamp() const
             {
-                return enclosedVolume_;
+                return hasClamp_;
+            }
+
+            //- Contact offset of the tools
+            contactOffsetType contactOffset() const
+            {
+                return contactOffset_;
+            }
+
+            //- Number of nodes squeezed between two tools in the last
+            //  step (contactOffset halfThickness)
+            label nSqueezed() const
+            {
+                return nSqueezed_;
             }
 
             //- Largest displacement of a node [m]

@@ -130,21 +130,7 @@ void Foam::membraneSheet::moveMesh(faMesh& aMesh)
     const vectorField n(nodeNormals());
 
     // Thickness at the nodes, area weighted
-    const scalarField hFace(faceThickness());
-    scalarField hNode(x_.size(), 0);
-    scalarField wNode(x_.size(), 0);
-    forAll(triPoints_, ti)
-    {
-        const scalar wt =
-            triWeight_[ti]*triA0_[ti]
-           *Foam::sqrt(max(det(triC_[ti]), VSMALL));
-        for (const label a : triPoints_[ti])
-        {
-            hNode[a] += wt*hFace[triFace_[ti]];
-            wNode[a] += wt;
-        }
-    }
-    hNode /= wNode;
+    const scalarField hNode(nodeThickness());
 
     pointField newPoints(mesh_.points());
     forAll(meshPoints, i)
@@ -162,7 +148,8 @@ void Foam::membraneSheet::writeMonitorHeader(Ostream& os)
 {
     os  << "# time [s], deltaT [s], min h [m], max h [m], "
         << "contact fraction [-], kinetic energy [J], external work [J], "
-        << "internal energy [J], enclosed volume [m3], pressure [Pa], "
+        << "internal energy [J], enclosed volume [m3] (0 unclamped), "
+        << "pressure [Pa], "
         << "dissipated energy [J], contact work [J], max displacement [m]"
         << nl
         << "# time deltaT minH maxH contactFraction kineticEnergy "
@@ -183,7 +170,7 @@ void Foam::membraneSheet::writeMonitor
     os  << t << tab << dt << tab << min(h) << tab << max(h) << tab
         << contactFraction() << tab << kineticEnergy() << tab
         << externalWork() << tab << internalEnergy() << tab
-        << enclosedVolume() << tab << pressure() << tab
+        << (hasClamp_ ? enclosedVolume_ : 0) << tab << pressure() << tab
         << dissipatedEnergy() << tab << contactWork() << tab
         << maxDisplacement() << endl;
 }
