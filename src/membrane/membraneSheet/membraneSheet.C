@@ -338,6 +338,13 @@ void Foam::membraneSheet::makeMasses()
             const scalar Lmax =
                 max(mag(x2 - x1), max(mag(x3 - x2), mag(x1 - x3)));
             const scalar L = 2*triA0_[t]/Lmax;
+            // The melt's zero-shear viscosity at the initial temperature
+            // (the sheet is molten at the start: X = 0, J = 1)
+            if (viscosity_)
+            {
+                triEta_[t] =
+                    viscosity_->eta(faceT_[triFace_[t]], 0, pRef_);
+            }
             const scalar dte = alpha_*elementDeltaT(t, L, 1, 1, rho_);
             const scalar mt = rho_*triWeight_[t]*triA0_[t]*triH0_[t];
             m0 += mt;
@@ -345,10 +352,39 @@ void Foam::membraneSheet::makeMasses()
 
             if (dte < target)
             {
-                triRho_[t] = rho_*sqr(target/dte);
+                if (viscosity_)
+                {
+                    // The density of the target step: dt_e rises with
+                    // rho (as rho in the viscous limit, as sqrt(rho) in
+                    // the elastic one), bisection in log(rho)
+                    scalar lo = rho_;
+                    scalar hi = rho_*sqr(target/dte);
+                    while (alpha_*elementDeltaT(t, L, 1, 1, hi) < target)
+                    {
+                        hi *= 2;
+                    }
+                    for (label iter = 0; iter < 100; ++iter)
+                    {
+                        const scalar mid = Foam::sqrt(lo*hi);
+                        if (alpha_*elementDeltaT(t, L, 1, 1, mid) < target)
+                        {
+                            lo = mid;
+                        }
+                        else
+                        {
+                            hi = mid;
+                        }
+                    }
+                    triRho_[t] = hi;
+                }
+                else
+                {
+                    triRho_[t] = rho_*sqr(target/dte);
+                }
                 added += (triRho_[t] - rho_)*mt/rho_;
                 ++nScaled;
             }
+            triEta_[t] = 0;
         }
 
         Info<< "Mass scaling to deltaT " << target << " s (smallest "
@@ -360,13 +396,14 @@ void Foam::membraneSheet::makeMasses()
     }
 
     m_.setSize(X0_.size(), 0);
+    mPhys_.setSize(X0_.size(), 0);
     forAll(triPoints_, t)
     {
-        const scalar mt =
-            triRho_[t]*triWeight_[t]*triA0_[t]*triH0_[t];
+        const scalar V = triWeight_[t]*triA0_[t]*triH0_[t];
         for (const label a : triPoints_[t])
         {
-            m_[a] += mt/3;
+            m_[a] += triRho_[t]*V/3;
+            mPhys_[a] += rho_*V/3;
         }
     }
 }
@@ -740,7 +777,8 @@ void Foam::membraneSheet::calcForces(const scalar t)
     fExt_ = p_*nodeArea_;
     if (mag(g_) > 0)
     {
-        fExt_ += m_*g_;
+        // The weight: the physical mass (mass scaling adds inertia only)
+        fExt_ += mPhys_*g_;
     }
 
     // Plane strain: the constraint carries the forces along its direction
@@ -951,6 +989,28 @@ void Foam::membraneSheet::squeeze
 }
 
 
+bool Foam::membraneSheet::nearTool
+(
+    const label i,
+    const label k,
+    const scalar t,
+    const vector& dk,
+    const scalar o,
+    point& xs,
+    vector& n
+)
+{
+    const vector r = x_[i] - dk;
+    scalar& D = toolDistance_[k][i];
+    if (D >= 0 && D - mag(r - toolRelative_[k][i]) > o + contactTolerance_)
+    {
+        return false;
+    }
+    toolRelative_[k][i] = r;
+    return tools_[k].nearest(x_[i], t, xs, n, D);
+}
+
+
 void Foam::membraneSheet::applyTools
 (
     const scalar t,
@@ -974,6 +1034,13 @@ void Foam::membraneSheet::applyTools
     nodeTool2_ = -1;
     nSqueezed_ = 0;
 
+    // The tools' displacements at t
+    vectorField dTool(tools_.size());
+    forAll(tools_, k)
+    {
+        dTool[k] = tools_[k].displacement(t);
+    }
+
     forAll(x_, i)
     {
         const scalar o = offset[i];
@@ -988,7 +1055,7 @@ void Foam::membraneSheet::applyTools
                 vector n;
                 if
                 (
-                    tools_[k].nearest(x_[i], t, xs, n)
+                    nearTool(i, k, t, dTool[k], o, xs, n)
                  && ((x_[i] - xs) & n) - o <= contactTolerance_
                 )
                 {
@@ -1021,29 +1088,27 @@ void Foam::membraneSheet::applyTools
 
             if (o > 0)
             {
-                point xsA;
-                vector nA;
-                if (tool.nearest(x_[i], t, xsA, nA))
+                forAll(tools_, k)
                 {
-                    forAll(tools_, k)
+                    point xs;
+                    vector n;
+                    point xsA;
+                    vector nA;
+                    if
+                    (
+                        k != k0
+                     && nearTool(i, k, t, dTool[k], o, xs, n)
+                     && ((x_[i] - xs) & n) - o <= contactTolerance_
+                     && tool.nearest(x_[i], t, xsA, nA)
+                     && (n & nA) < 0
+                    )
                     {
-                        point xs;
-                        vector n;
-                        if
+                        squeeze
                         (
-                            k != k0
-                         && tools_[k].nearest(x_[i], t, xs, n)
-                         && ((x_[i] - xs) & n) - o <= contactTolerance_
-                         && (n & nA) < 0
-                        )
-                        {
-                            squeeze
-                            (
-                                i, k0, k, xsA, xs, nA, n, k0,
-                                t, dt, dtn, xOld
-                            );
-                            break;
-                        }
+                            i, k0, k, xsA, xs, nA, n, k0,
+                            t, dt, dtn, xOld
+                        );
+                        break;
                     }
                 }
             }
@@ -1065,7 +1130,7 @@ void Foam::membraneSheet::applyTools
         {
             point xs;
             vector n;
-            if (!tools_[k].nearest(x_[i], t, xs, n))
+            if (!nearTool(i, k, t, dTool[k], o, xs, n))
             {
                 continue;
             }
@@ -1133,7 +1198,7 @@ void Foam::membraneSheet::applyTools
             vector n;
             if
             (
-                tools_[kB].nearest(x_[i], t, xs, n)
+                nearTool(i, kB, t, dTool[kB], o, xs, n)
              && ((x_[i] - xs) & n) - o <= contactTolerance_
             )
             {
@@ -1515,6 +1580,14 @@ Foam::membraneSheet::membraneSheet
             Info<< "Unclamped sheet: it rests on or hangs from its "
                 << tools_.size() << " tool(s); no enclosed volume" << endl;
         }
+    }
+
+    toolDistance_.setSize(tools_.size());
+    toolRelative_.setSize(tools_.size());
+    forAll(tools_, k)
+    {
+        toolDistance_[k].setSize(X0_.size(), -1);
+        toolRelative_[k].setSize(X0_.size(), Zero);
     }
 
     // Contact tolerance: a small fraction of the smallest element

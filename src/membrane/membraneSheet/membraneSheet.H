@@ -71,7 +71,12 @@ Description
     smallest height of the deformed triangle and c_e = sqrt(M_e/rho_e) the
     in-plane wave speed (M_e see hyperelasticLaw).  Optional mass scaling
     raises the density of the triangles whose initial stable step is below
-    a target step, and reports the added mass.
+    a target step, and reports the added mass: by (target/dt_e)^2 for the
+    hyperelastic sheet (dt_e ~ sqrt(rho)); for the viscous and blend
+    sheets the density that gives the target step with the melt's
+    zero-shear viscosity at the initial temperature (the viscous limit
+    dt_e ~ rho), by bisection.  The added mass is inertia only: gravity
+    acts on the physical mass.
 
     Energies: internal U = sum h0 A0 W(l1, l2) (exact for the hyperelastic
     law), kinetic K, external work by the trapezoidal rule on the node
@@ -329,8 +334,12 @@ private:
             //  and the gradient of the enclosed volume
             vectorField nodeArea_;
 
-            //- Lumped masses [kg]
+            //- Lumped masses [kg] (with mass scaling: the scaled ones,
+            //  the inertia)
             scalarField m_;
+
+            //- Lumped physical masses [kg] (the weight)
+            scalarField mPhys_;
 
             //- Clamped nodes
             boolList clamped_;
@@ -351,6 +360,14 @@ private:
             //  a node squeezed between two tools, and its normal
             labelList nodeTool2_;
             vectorField nodeContactNormal2_;
+
+            //- Per tool and node: a lower bound of the node's distance
+            //  outside the tool at its last search (-1: search) [m] and
+            //  the node's position relative to the tool then, so that
+            //  the search is skipped while the node cannot have reached
+            //  the tool (the distance is 1-Lipschitz)
+            List<scalarField> toolDistance_;
+            List<vectorField> toolRelative_;
 
 
         // Triangles
@@ -546,6 +563,20 @@ private:
 
         //- Remove the motion along the plane-strain direction
         void applyPlaneStrain();
+
+        //- Nearest point xs and normal n of tool k (displaced by dk at
+        //  time t) to node i; false when not found or, from the cached
+        //  distance, certainly farther than o plus the contact tolerance
+        bool nearTool
+        (
+            const label i,
+            const label k,
+            const scalar t,
+            const vector& dk,
+            const scalar o,
+            point& xs,
+            vector& n
+        );
 
         //- Contact of node i with tool k (nearest point xs, normal n) at
         //  the offset o [m]: velocity corrected by the contact law, the

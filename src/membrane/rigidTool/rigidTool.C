@@ -102,6 +102,20 @@ bool Foam::rigidTool::nearest
     vector& n
 ) const
 {
+    scalar distance;
+    return nearest(x, t, xs, n, distance);
+}
+
+
+bool Foam::rigidTool::nearest
+(
+    const point& x,
+    const scalar t,
+    point& xs,
+    vector& n,
+    scalar& distance
+) const
+{
     const vector d(displacement(t));
 
     const pointIndexHit hit =
@@ -109,8 +123,12 @@ bool Foam::rigidTool::nearest
 
     if (!hit.hit())
     {
+        distance = searchDistance_;
         return false;
     }
+
+    // Euclidean distance to the surface; 0 when inside (set below)
+    distance = mag(x - d - hit.hitPoint());
 
     const label facei = hit.index();
     const point xLocal = x - d;
@@ -132,6 +150,10 @@ bool Foam::rigidTool::nearest
     {
         // Interior of the triangle: its normal
         n = surface_.faceNormals()[facei];
+        if (((x - xs) & n) < 0)
+        {
+            distance = 0;
+        }
         return true;
     }
 
@@ -167,6 +189,7 @@ bool Foam::rigidTool::nearest
     if (magR < VSMALL)
     {
         n = surface_.faceNormals()[facei];
+        distance = 0;
         return true;
     }
 
@@ -175,6 +198,10 @@ bool Foam::rigidTool::nearest
      == triSurfaceTools::INSIDE;
 
     n = (isInside ? -r : r)/magR;
+    if (isInside)
+    {
+        distance = 0;
+    }
     return true;
 }
 

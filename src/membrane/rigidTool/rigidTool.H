@@ -187,6 +187,12 @@ public:
         //- Rigid displacement at time t [m]
         vector displacement(const scalar t) const;
 
+        //- Largest distance searched for contact [m]
+        scalar searchDistance() const
+        {
+            return searchDistance_;
+        }
+
         //- Nearest surface point xs and its outward unit normal n of the
         //  tool at time t, for x within searchDistance; false otherwise
         bool nearest
@@ -195,6 +201,19 @@ public:
             const scalar t,
             point& xs,
             vector& n
+        ) const;
+
+        //- As nearest, and a lower bound of the distance of x outside
+        //  the surface [m] (0 inside, searchDistance when not found):
+        //  the distance is 1-Lipschitz in x, so that a point moved by
+        //  less than it cannot have reached the surface
+        bool nearest
+        (
+            const point& x,
+            const scalar t,
+            point& xs,
+            vector& n,
+            scalar& distance
         ) const;
 
         //- Is x deeper than tol inside the tool at time t (within

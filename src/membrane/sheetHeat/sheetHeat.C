@@ -46,6 +46,8 @@ Foam::sheetHeat::sheetHeat
     pending_(0),
     T_(nLayers_*T.size()),
     theta_(nLayers_*T.size(), 0),
+    meanX_(),
+    meanXValid_(false),
     Tplus_(T.primitiveField()),
     Tminus_(T.primitiveField())
 {
@@ -258,6 +260,7 @@ void Foam::sheetHeat::advance
     pending_ += dt;
     if (pending_ >= deltaT_*(1 - SMALL))
     {
+        meanXValid_ = false;
         step(pending_, sheet, aMesh, T);
         pending_ = 0;
     }
@@ -282,6 +285,12 @@ Foam::tmp<Foam::scalarField> Foam::sheetHeat::meanT() const
 
 Foam::tmp<Foam::scalarField> Foam::sheetHeat::meanX() const
 {
+    // theta only changes in a heat step: cached until the next one
+    if (meanXValid_)
+    {
+        return tmp<scalarField>(new scalarField(meanX_));
+    }
+
     const label N = nLayers_;
     tmp<scalarField> tX(new scalarField(Tplus_.size(), 0));
     if (crystallisation_)
@@ -295,6 +304,8 @@ Foam::tmp<Foam::scalarField> Foam::sheetHeat::meanX() const
             }
         }
     }
+    meanX_ = tX();
+    meanXValid_ = true;
     return tX;
 }
 
@@ -418,6 +429,7 @@ void Foam::sheetHeat::writeState(Ostream& os) const
 void Foam::sheetHeat::readState(const dictionary& state)
 {
     pending_ = state.get<scalar>("heatPending");
+    meanXValid_ = false;
     const scalarField T(state.get<scalarField>("heatLayerT"));
     const scalarField theta(state.get<scalarField>("heatTheta"));
     if (T.size() != T_.size() || theta.size() != theta_.size())

@@ -120,6 +120,12 @@ class sheetHeat
         //- Nakamura integral of each layer [-]
         scalarField theta_;
 
+        //- Mean crystallinity of every face, cached between heat steps
+        mutable scalarField meanX_;
+
+        //- Is meanX_ that of the current theta_?
+        mutable bool meanXValid_;
+
         //- Surface temperatures on the +n and -n sides [K]
         scalarField Tplus_;
         scalarField Tminus_;
