@@ -996,13 +996,14 @@ bool Foam::membraneSheet::nearTool
     const scalar t,
     const vector& dk,
     const scalar o,
+    const scalar tol,
     point& xs,
     vector& n
 )
 {
     const vector r = x_[i] - dk;
     scalar& D = toolDistance_[k][i];
-    if (D >= 0 && D - mag(r - toolRelative_[k][i]) > o + contactTolerance_)
+    if (D >= 0 && D - mag(r - toolRelative_[k][i]) > o + tol)
     {
         return false;
     }
@@ -1043,7 +1044,11 @@ void Foam::membraneSheet::applyTools
 
     forAll(x_, i)
     {
+        // With the offset, a node within a thousandth of its thickness
+        // of the offset surface touches the tool: the thickness changes
+        // (stretch, temperature) move the offset surface every step
         const scalar o = offset[i];
+        const scalar tol = contactTolerance_ + 2e-3*o;
 
         // A clamped node does not move with a tool, but touches it
         if (clamped_[i])
@@ -1055,8 +1060,8 @@ void Foam::membraneSheet::applyTools
                 vector n;
                 if
                 (
-                    nearTool(i, k, t, dTool[k], o, xs, n)
-                 && ((x_[i] - xs) & n) - o <= contactTolerance_
+                    nearTool(i, k, t, dTool[k], o, tol, xs, n)
+                 && ((x_[i] - xs) & n) - o <= tol
                 )
                 {
                     nodeTool_[i] = k;
@@ -1097,8 +1102,8 @@ void Foam::membraneSheet::applyTools
                     if
                     (
                         k != k0
-                     && nearTool(i, k, t, dTool[k], o, xs, n)
-                     && ((x_[i] - xs) & n) - o <= contactTolerance_
+                     && nearTool(i, k, t, dTool[k], o, tol, xs, n)
+                     && ((x_[i] - xs) & n) - o <= tol
                      && tool.nearest(x_[i], t, xsA, nA)
                      && (n & nA) < 0
                     )
@@ -1130,13 +1135,13 @@ void Foam::membraneSheet::applyTools
         {
             point xs;
             vector n;
-            if (!nearTool(i, k, t, dTool[k], o, xs, n))
+            if (!nearTool(i, k, t, dTool[k], o, tol, xs, n))
             {
                 continue;
             }
 
             const scalar dn = ((x_[i] - xs) & n) - o;
-            if (dn > contactTolerance_)
+            if (dn > tol)
             {
                 continue;
             }
@@ -1182,7 +1187,7 @@ void Foam::membraneSheet::applyTools
             kB >= 0
          && o > 0
          && (nA & nB) < 0
-         && ((xsB - xsA) & nA) < 2*o + contactTolerance_
+         && ((xsB - xsA) & nA) < 2*o + tol
         )
         {
             squeeze(i, kA, kB, xsA, xsB, nA, nB, k0, t, dt, dtn, xOld);
@@ -1198,8 +1203,8 @@ void Foam::membraneSheet::applyTools
             vector n;
             if
             (
-                nearTool(i, kB, t, dTool[kB], o, xs, n)
-             && ((x_[i] - xs) & n) - o <= contactTolerance_
+                nearTool(i, kB, t, dTool[kB], o, tol, xs, n)
+             && ((x_[i] - xs) & n) - o <= tol
             )
             {
                 const vector nFirst = nodeContactNormal_[i];

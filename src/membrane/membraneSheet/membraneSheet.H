@@ -112,7 +112,9 @@ Description
     halfThickness the tools keep every node's mid-surface at half its
     current thickness (the area-weighted average of the adjacent faces)
     from their surface, on the side the node approaches from (outside the
-    tool).  A node within the offset of two tools facing each other
+    tool; a node within a thousandth of its thickness of that offset
+    surface touches the tool, as the thickness changes move the surface
+    every step).  A node within the offset of two tools facing each other
     (opposed normals) whose gap is below the node's thickness is placed
     midway between the two surfaces, with the mean normal velocity of the
     tools (no oscillation between them); the number of such squeezed
@@ -566,7 +568,7 @@ private:
 
         //- Nearest point xs and normal n of tool k (displaced by dk at
         //  time t) to node i; false when not found or, from the cached
-        //  distance, certainly farther than o plus the contact tolerance
+        //  distance, certainly farther than o plus the tolerance tol
         bool nearTool
         (
             const label i,
@@ -574,6 +576,7 @@ private:
             const scalar t,
             const vector& dk,
             const scalar o,
+            const scalar tol,
             point& xs,
             vector& n
         );
