@@ -173,9 +173,21 @@ autoPtr<dictionary> restartStatePtr;
         IFstream is(stateFile);
         restartStatePtr.reset(new dictionary(is));
 
-        pointIOField referencePoints
+        // A sheet refined by refineSheet keeps its reference points as
+        // points0 next to its topology
+        IOobject referenceIO
         (
-            IOobject
+            "points0",
+            mesh.facesInstance(),
+            polyMesh::meshSubDir,
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+        if (!referenceIO.typeHeaderOk<pointIOField>(true))
+        {
+            referenceIO = IOobject
             (
                 "points",
                 runTime.constant(),
@@ -184,8 +196,9 @@ autoPtr<dictionary> restartStatePtr;
                 IOobject::MUST_READ,
                 IOobject::NO_WRITE,
                 false
-            )
-        );
+            );
+        }
+        pointIOField referencePoints(referenceIO);
         mesh.movePoints(referencePoints);
         aMesh.movePoints();
 

@@ -50,6 +50,9 @@ Description
 #include "crystallisationModel.H"
 #include "fibreOrientationModel.H"
 #include "formingSheet.H"
+#include "sheetRefinement.H"
+#include "labelIOList.H"
+#include <algorithm>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -59,12 +62,18 @@ int main(int argc, char *argv[])
     (
         "Explicit finite-area membrane solver for thermoforming"
     );
+    argList::addBoolOption
+    (
+        "noRefinement",
+        "ignore the sub-dictionary refinement of membraneProperties"
+    );
 
     #include "setRootCase.H"
     #include "createTime.H"
     #include "createMesh.H"
     #include "createFaMesh.H"
     #include "createFields.H"
+    #include "createRefinement.H"
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -74,6 +83,8 @@ int main(int argc, char *argv[])
 
     while (runTime.run())
     {
+        #include "refinementCheck.H"
+
         const scalar t = runTime.value();
         scalar dt = sheet.stableDeltaT();
         if (t + dt > tEnd)

@@ -249,6 +249,10 @@ void Foam::membraneSheet::readState(const dictionary& state)
             << exit(FatalIOError);
     }
 
+    // A state mapped by refineSheet: the stresses, forces, nodal areas
+    // and the volumes are recomputed from the positions (below)
+    const bool refined = state.getOrDefault<bool>("refined", false);
+
     nSteps_ = state.get<label>("nSteps");
     dtOld_ = state.get<scalar>("dtOld");
     p_ = state.get<scalar>("p");
@@ -259,20 +263,29 @@ void Foam::membraneSheet::readState(const dictionary& state)
     dissipationPending_ = state.get<scalar>("dissipationPending");
     viscousPower_ = state.get<scalar>("viscousPower");
     contactWork_ = state.get<scalar>("contactWork");
-    enclosedVolume_ = state.get<scalar>("enclosedVolume");
-    referenceVolume_ = state.get<scalar>("referenceVolume");
+    if (!refined)
+    {
+        enclosedVolume_ = state.get<scalar>("enclosedVolume");
+        referenceVolume_ = state.get<scalar>("referenceVolume");
+    }
     x_ = state.get<pointField>("x");
     v_ = state.get<vectorField>("v");
-    fInt_ = state.get<vectorField>("fInt");
-    fExt_ = state.get<vectorField>("fExt");
-    nodeArea_ = state.get<vectorField>("nodeArea");
+    if (!refined)
+    {
+        fInt_ = state.get<vectorField>("fInt");
+        fExt_ = state.get<vectorField>("fExt");
+        nodeArea_ = state.get<vectorField>("nodeArea");
+    }
     nodeTool_ = state.get<labelList>("nodeTool");
     stickPosition_ = state.get<vectorField>("stickPosition");
     nodeContactTime_ = state.get<scalarField>("nodeContactTime");
     nodeContactNormal_ = state.get<vectorField>("nodeContactNormal");
-    read2D("triC", triC_);
-    read2D("triS", triS_);
-    triEta_ = state.get<scalarField>("triEta");
+    if (!refined)
+    {
+        read2D("triC", triC_);
+        read2D("triS", triS_);
+        triEta_ = state.get<scalarField>("triEta");
+    }
     faceT_ = state.get<scalarField>("faceT");
     faceX_ = state.get<scalarField>("faceX");
     if (state.found("faceFrozen"))
@@ -291,6 +304,16 @@ void Foam::membraneSheet::readState(const dictionary& state)
         FatalIOErrorInFunction(state)
             << "The restart state has the wrong sizes for this sheet"
             << exit(FatalIOError);
+    }
+
+    if (refined)
+    {
+        // The internal energy of the refined sheet differs from the
+        // state's by the discretisation: keep the energy balance
+        const scalar U0 = internalEnergy_;
+        calcForces(mesh_.time().value());
+        Info<< "Refined sheet: forces recomputed, internal energy "
+            << U0 << " -> " << internalEnergy_ << " J" << endl;
     }
 
     Info<< "Sheet restarted from its state at step " << nSteps_
