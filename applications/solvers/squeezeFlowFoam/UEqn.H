@@ -19,6 +19,6 @@ if (pimple.momentumPredictor())
     (
         UEqn
      ==
-        fvc::reconstruct(-fvc::snGrad(p)*mesh.magSf())
+        formFlow::reconstruct(-fvc::snGrad(p)*mesh.magSf())
     );
 }

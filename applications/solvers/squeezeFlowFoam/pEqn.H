@@ -35,7 +35,7 @@
 
         phiHbyA += (rAtUf - rAUf)*fvc::snGrad(p)*mesh.magSf();
         HbyA -=
-            (rAU - rAtU)*fvc::reconstruct(fvc::snGrad(p)*mesh.magSf());
+            (rAU - rAtU)*formFlow::reconstruct(fvc::snGrad(p)*mesh.magSf());
     }
 
     const dimensionedScalar rDeltaT(1.0/runTime.deltaT());
@@ -120,7 +120,7 @@
             // not its own 1/A times the steep pressure gradient
             const surfaceScalarField phiCorr(pEqnIncomp.flux());
             phi = phiHbyA + phiCorr;
-            U = HbyA + fvc::reconstruct(phiCorr);
+            U = HbyA + formFlow::reconstruct(phiCorr);
             U.correctBoundaryConditions();
         }
     }

@@ -44,6 +44,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "reconstructFlux.H"
 #include "pimpleControl.H"
 #include "MULES.H"
 #include "upwind.H"
