@@ -165,12 +165,12 @@ def test_cup_coarse(foam_env, tmp_path):
 @pytest.mark.skipif(not (BIN/"membraneFormingFoam").exists(),
                     reason="membraneFormingFoam not built")
 def test_container_coarse_no_refinement(foam_env, tmp_path):
-    """The 1000-face container without refinement (the solver has no
-    refinement yet): the waist is touched before the ceiling, at the times
-    the mould was designed for, and the sheet volume is kept."""
+    """The 1000-face container without refinement (-noRefinement): the
+    waist is touched before the ceiling, at the times the mould was
+    designed for, and the sheet volume is kept."""
     case = copyCase("rectangularContainer", tmp_path)
     sh(foam_env, case, "./Allrun.pre")
-    sh(foam_env, case, "membraneFormingFoam", timeout=1800)
+    sh(foam_env, case, "membraneFormingFoam", "-noRefinement", timeout=1800)
     sh(foam_env, case, "foamToVTK", "-finiteAreaFields")
     sh(foam_env, case, sys.executable, str(REPO/"scripts"/"plotThermoforming"),
        ".", "--kind", "container", "--z1", "0.02", "--Hc", "0.045",
@@ -193,3 +193,73 @@ def test_container_coarse_no_refinement(foam_env, tmp_path):
     assert abs(summ["volumeChange"]).max() < 5e-3      # issue 6: 0.5 %
     for png in ("contours_XZ.png", "contours_YZ.png", "faceCount.png"):
         assert (out/png).stat().st_size > 5000
+
+
+def readRefinementEvents(case):
+    """postProcessing/refinement/faces.dat of refineSheet, one dict per
+    event"""
+    keys = ("time", "facesBefore", "marked", "split", "facesAfter",
+            "nodesAfter", "V0Before", "V0After", "VBefore", "VAfter")
+    rows = [ln.split() for ln in (case/"postProcessing"/"refinement"/
+            "faces.dat").read_text().splitlines()
+            if ln.strip() and not ln.startswith("#")]
+    return [dict(zip(keys, map(float, r))) for r in rows]
+
+
+def checkRefinedContainer(case, maxLevel):
+    """What every refined container run must hold: volume across every
+    event, levels, the plots"""
+    events = readRefinementEvents(case)
+    assert events
+    for e in events:
+        # The sheet material sum(h0 A0) is unchanged by an event (plane
+        # reference: round-off); sum(h A) with the children's inherited h
+        # within the issue's 0.5 % (measured below 3e-5)
+        assert e["V0After"] == pytest.approx(e["V0Before"], rel=1e-9)
+        assert e["VAfter"] == pytest.approx(e["VBefore"], rel=5e-3)
+        assert e["facesAfter"] == e["facesBefore"] + 3*e["split"]
+    for a, b in zip(events, events[1:]):
+        assert b["facesBefore"] == a["facesAfter"]
+    # Levels up to maxLevel in the last refined time
+    last = case/("%g" % events[-1]["time"])
+    body = (last/"faMesh"/"faceLevel").read_text().split("// * *", 1)[1]
+    n, levels = re.search(r"(\d+)\s*\(([\s\d]*)\)", body).groups()
+    levels = [int(v) for v in levels.split()]
+    assert len(levels) == int(n) == events[-1]["facesAfter"]
+    assert max(levels) == maxLevel
+    out = case/"postProcessing"/"thermoforming"
+    summ = sr_csv(out/"summary.csv")
+    assert abs(summ["volumeChange"]).max() < 5e-3      # issue 6: 0.5 %
+    assert summ["nFaces"][-1] == events[-1]["facesAfter"]
+    for png in ("thickness_stages.png", "contours_XZ.png",
+                "contours_YZ.png", "thickness_XZ.png", "thickness_YZ.png",
+                "faceCount.png", "profile.png"):
+        assert (out/png).stat().st_size > 5000
+    cost = (case/"postProcessing"/"cost.dat").read_text()
+    assert "events %d" % len(events) in cost
+    return events, sr_csv(out/"contact.csv")["firstContact"]
+
+
+@pytest.mark.skipif(not (BIN/"refineSheet").exists(),
+                    reason="refineSheet not built")
+def test_container_coarse_refined(foam_env, tmp_path):
+    """The container's Allrun with refinement, coarse: LEVMAX 1, to 0.12 s
+    (past the ceiling contact).  Regression bands on the face counts and
+    the contact times (measured 15 Dec 2026: 1000 -> 1552 faces at the
+    first event, 184 marked; 3544 faces after 11 events; waist 96.5 ms,
+    ceiling 106.6 ms, as the unrefined 1000-face run)."""
+    case = copyCase("rectangularContainer", tmp_path)
+    sh(foam_env, case, "foamDictionary", "constant/membraneProperties",
+       "-entry", "refinement/maxLevel", "-set", "1")
+    sh(foam_env, case, "foamDictionary", "system/controlDict",
+       "-entry", "endTime", "-set", "0.12")
+    sh(foam_env, case, "./Allrun", timeout=1800)
+    events, (tw, tc) = checkRefinedContainer(case, 1)
+    assert events[0]["time"] == pytest.approx(0.01)
+    assert events[0]["facesBefore"] == 1000
+    assert events[0]["marked"] == pytest.approx(184, rel=0.05)
+    assert events[-1]["facesAfter"] == pytest.approx(3544, rel=0.05)
+    assert 0 < tw < tc
+    assert tw == pytest.approx(0.0965, rel=0.05)
+    assert tc == pytest.approx(0.1066, rel=0.05)
+
