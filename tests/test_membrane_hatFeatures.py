@@ -274,3 +274,68 @@ def test_unclamped_without_tool_warns(tmp_path, foam_env):
     log = mesh_and_run(foam_env, case)
     assert "No node of the sheet is clamped and there is no tool" in log
     assert last_time(case) == "0.001"
+
+
+# ---------------------------------------------------------------------------
+# The hat-section forming tutorial (slow tier: about 5 min on one core)
+# ---------------------------------------------------------------------------
+
+HAT = REPO / "tutorials" / "hatSection" / "forming"
+
+
+def hat_report(case):
+    """report.py of the tutorial, as a dict of floats or tuples."""
+    import subprocess
+    out = subprocess.run([sys.executable, str(case / "report.py")],
+                         cwd=case, check=True, capture_output=True,
+                         text=True).stdout
+    res = {}
+    for line in out.splitlines():
+        key, _, val = line.rpartition("  ")
+        vals = [float(v) for v in val.split(",")]
+        res[key.strip()] = vals[0] if len(vals) == 1 else tuple(vals)
+    return res
+
+
+@pytest.mark.slow
+def test_hat_forming_tutorial(tmp_path, foam_env):
+    """The coarse forming of tutorials/hatSection/forming, end to end:
+    the blank lies on the lower tool, the upper tool at d = 0.25 mm, the
+    blank ends about 10 mm short of the cavity ends (the flow length of
+    hatGeometry), sheet material conserved (EOS thickness), the bottom
+    cooled more than the top, the core still hot, quasi-static press."""
+    import shutil
+    import subprocess
+    case = tmp_path / "forming"
+    shutil.copytree(HAT, case, ignore=shutil.ignore_patterns(
+        "[0-9]*", "log.*", "postProcessing", "triSurface",
+        "pressDisplacement"))
+    subprocess.run(["./Allrun"], cwd=case, env=foam_env, check=True,
+                   capture_output=True, timeout=3000)
+    r = hat_report(case)
+    print(r)
+    for t in ["0", "6", "7", "8"]:
+        assert (case / t / "sheet.vtk").exists()
+    # both tools touched by most of the sheet at d = 0.25 mm
+    assert r["nodes on the lower tool"] > 0.8
+    assert r["nodes on the upper tool"] > 0.5
+    # no node deeper than 1 % of h into the offset surfaces
+    clear = r["min clearance to the lower / upper offset surface [mm]"]
+    assert min(clear) > -0.04
+    # blank ends: the 10 mm flow length of the design, within 3 mm
+    xe = r["cavity end x [mm]"]
+    ends = r["blank ends x [mm]"]
+    assert xe - ends[1] == pytest.approx(10.0, abs=3.0)
+    assert -ends[0] == pytest.approx(ends[1], abs=0.5)
+    # thickness: moderate forming (the paper), 3 to 4.1 mm
+    hmin, hmax = r["h min, max [mm]"]
+    assert 3.0 < hmin < hmax < 4.1
+    # heat: bottom (6 s of contact) colder than top (about 1 s), core hot
+    Tb, Tt, Tc = (r["T bottom (-n, lower tool) min, max [K]"],
+                  r["T top (+n, upper tool) min, max [K]"],
+                  r["T core min, max [K]"])
+    assert 423.15 < Tb[0] < Tt[0] < Tc[0] <= 560.45 + 1e-6
+    assert Tc[0] > 540
+    assert 0 <= r["X mean max [-]"] < 0.5
+    # quasi-static press: kinetic energy a small fraction of the work
+    assert r["press 6-8 s: max K / dissipated"] < 0.05
