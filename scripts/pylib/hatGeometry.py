@@ -80,19 +80,23 @@ def lowerProfile(**kw):
 
 def offsetProfile(profile, d):
     """Mitre offset of a polyline by d along its left normal (up for a
-    profile running towards +x): every straight segment moves by d, the
-    vertices are the intersections of the moved lines; the end vertices
-    move along the normal of their segment."""
+    profile running towards +x): every straight segment moves by d (a
+    number, or one per segment), the vertices are the intersections of the
+    moved lines; the end vertices move along the normal of their
+    segment."""
     pts = np.asarray(profile, dtype=float)
     t = np.diff(pts, axis=0)
     t /= np.linalg.norm(t, axis=1)[:, None]
     n = np.stack([-t[:, 1], t[:, 0]], axis=1)
+    ds = np.broadcast_to(np.asarray(d, dtype=float), (len(t),))
     out = np.empty_like(pts)
-    out[0] = pts[0] + d*n[0]
-    out[-1] = pts[-1] + d*n[-1]
+    out[0] = pts[0] + ds[0]*n[0]
+    out[-1] = pts[-1] + ds[-1]*n[-1]
     for i in range(1, len(pts) - 1):
-        n1, n2 = n[i - 1], n[i]
-        out[i] = pts[i] + d*(n1 + n2)/(1.0 + float(n1 @ n2))
+        # Intersection of the two moved lines: q.n1 = d1, q.n2 = d2
+        # relative to the vertex
+        N = np.array([n[i - 1], n[i]])
+        out[i] = pts[i] + np.linalg.solve(N, [ds[i - 1], ds[i]])
     return out
 
 
@@ -227,3 +231,226 @@ def solidVolume(triangles):
     """Enclosed volume by the divergence theorem [m3] (positive when the
     normals point outwards)."""
     return sum(float(np.dot(a, np.cross(b, c)))/6.0 for a, b, c in triangles)
+
+
+# ---------------------------------------------------------------------------
+# Flow mesh: the cavity between the tools as a blockMesh
+# ---------------------------------------------------------------------------
+
+BLOCKMESH_HEADER = """\
+/*--------------------------------*- C++ -*----------------------------------*\\
+  formFlowFoam tutorial hatSection/flow
+\\*---------------------------------------------------------------------------*/
+FoamFile
+{{
+    version     2.0;
+    format      ascii;
+    class       dictionary;
+    location    "system";
+    object      blockMeshDict;
+}}
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+// Written by scripts/pylib/hatGeometry.py (blockMeshDict): the cavity of
+// the hat section between the lower tool and the upper tool at the press
+// displacement d = {d:.6g} m above closure, one block per straight segment
+// of the profile (flange, wall, crown, wall, flange), {nAcross} cells across
+// the gap, cells of about {dAlong:.4g} m along it; {depth:.4g} m deep in y
+// (one cell, empty front and back: a plane-strain cross-section).
+// Patches: lowerWall, upperWall (the tools), ventLeft, ventRight (the
+// cavity ends), frontAndBack.
+
+scale   1;
+
+"""
+
+
+def blockMeshBlocks(displacement=0.25e-3, dAlong=1e-3, nAcross=8, **kw):
+    """Blocks of the cavity: a list of (lower0, lower1, upper1, upper0,
+    nAlong) in (x, z), one per straight segment of the profile."""
+    p = _params(**kw)
+    lo = lowerProfile(**kw)
+    up = upperProfile(displacement, **kw)
+    mid = 0.5*(lo + up)
+    blocks = []
+    for i in range(len(lo) - 1):
+        L = float(np.linalg.norm(mid[i + 1] - mid[i]))
+        n = max(int(round(L/dAlong)), 1)
+        blocks.append((lo[i], lo[i + 1], up[i + 1], up[i], n))
+    return blocks
+
+
+def blockMeshDict(displacement=0.25e-3, dAlong=1e-3, nAcross=8,
+                  depth=5e-3, **kw):
+    """Text of system/blockMeshDict of the flow cavity at a press
+    displacement [m]: x across the hat, z up, one cell of depth along y
+    (from -depth/2 to +depth/2)."""
+    return blockMeshDictOfProfiles(
+        lowerProfile(**kw), upperProfile(displacement, **kw), dAlong,
+        nAcross, depth, BLOCKMESH_HEADER.format(
+            d=displacement, nAcross=nAcross, dAlong=dAlong, depth=depth))
+
+
+def blockMeshDictOfProfiles(lo, up, dAlong, nAcross, depth, header):
+    """blockMeshDict text of the region between two profiles of the same
+    number of vertices (one block between each pair of segments)."""
+    lo = np.asarray(lo, dtype=float)
+    up = np.asarray(up, dtype=float)
+    nv = len(lo)
+    yF, yB = 0.5*depth, -0.5*depth
+    # Vertex numbering: 4 per profile vertex j: lower and upper at y+,
+    # lower and upper at y- (hex order: along x, up z, then towards -y:
+    # right-handed since x cross z = -y)
+    verts = []
+    for j in range(nv):
+        verts += [(lo[j][0], yF, lo[j][1]), (up[j][0], yF, up[j][1]),
+                  (lo[j][0], yB, lo[j][1]), (up[j][0], yB, up[j][1])]
+
+    def V(j, which):
+        return 4*j + {"lF": 0, "uF": 1, "lB": 2, "uB": 3}[which]
+
+    mid = 0.5*(lo + up)
+    nAlong = [max(int(round(float(np.linalg.norm(mid[i + 1] - mid[i]))
+                                /dAlong)), 1) for i in range(nv - 1)]
+    out = [header]
+    out.append("vertices\n(\n")
+    for i, v in enumerate(verts):
+        out.append("    (%.12g %.12g %.12g)    // %d\n" % (v + (i,)))
+    out.append(");\n\nblocks\n(\n")
+    for j in range(nv - 1):
+        out.append(
+            "    hex (%d %d %d %d %d %d %d %d) (%d %d 1) simpleGrading "
+            "(1 1 1)\n" % (V(j, "lF"), V(j + 1, "lF"), V(j + 1, "uF"),
+                            V(j, "uF"), V(j, "lB"), V(j + 1, "lB"),
+                            V(j + 1, "uB"), V(j, "uB"), nAlong[j], nAcross))
+    out.append(");\n\nboundary\n(\n")
+
+    def patch(name, ptype, faces):
+        s = "    %s\n    {\n        type %s;\n        faces\n        (\n" \
+            % (name, ptype)
+        s += "".join("            (%d %d %d %d)\n" % f for f in faces)
+        return s + "        );\n    }\n"
+
+    nb = nv - 1
+    out.append(patch("lowerWall", "wall", [
+        (V(j, "lF"), V(j, "lB"), V(j + 1, "lB"), V(j + 1, "lF"))
+        for j in range(nb)]))
+    out.append(patch("upperWall", "wall", [
+        (V(j, "uF"), V(j + 1, "uF"), V(j + 1, "uB"), V(j, "uB"))
+        for j in range(nb)]))
+    out.append(patch("ventLeft", "patch", [
+        (V(0, "lF"), V(0, "uF"), V(0, "uB"), V(0, "lB"))]))
+    out.append(patch("ventRight", "patch", [
+        (V(nb, "lF"), V(nb, "lB"), V(nb, "uB"), V(nb, "uF"))]))
+    fb = []
+    for j in range(nb):
+        fb.append((V(j, "lF"), V(j + 1, "lF"), V(j + 1, "uF"), V(j, "uF")))
+        fb.append((V(j, "lB"), V(j, "uB"), V(j + 1, "uB"), V(j + 1, "lB")))
+    out.append(patch("frontAndBack", "empty", fb))
+    out.append(");\n\n"
+               "// ******************************************************"
+               "******************* //\n")
+    return "".join(out)
+
+
+def writeBlockMeshDict(path, **kw):
+    with open(path, "w") as f:
+        f.write(blockMeshDict(**kw))
+
+
+# ---------------------------------------------------------------------------
+# A synthetic formed sheet (for developing and testing the flow side)
+# ---------------------------------------------------------------------------
+
+def sheetThickness(displacement=0.25e-3, **kw):
+    """Thickness of the formed sheet on each segment of the profile at the
+    press displacement: the blank thickness, or the normal gap of the
+    cavity where that is smaller (the walls: partThickness + d
+    cos(wallAngle); the forming press thins the sheet there)."""
+    p = _params(**kw)
+    lo = lowerProfile(**kw)
+    gapWall = p["partThickness"] + displacement*math.cos(
+        math.radians(p["wallAngle"]))
+    return np.array([
+        p["blankThickness"] if abs(b[1] - a[1]) < 1e-12
+        else min(p["blankThickness"], gapWall)
+        for a, b in zip(lo[:-1], lo[1:])])
+
+
+def blankMidSurface(dFace=2.5e-3, displacement=0.25e-3, **kw):
+    """Points (x, z) of the blank's mid-surface laid on the lower tool
+    (the lower profile offset by half the blank thickness), centred on
+    the crown, the blank width long, with about dFace between points and
+    a point at every corner of the profile."""
+    p = _params(**kw)
+    mid = offsetProfile(lowerProfile(**kw),
+                        0.5*sheetThickness(displacement, **kw))
+    seg = np.linalg.norm(np.diff(mid, axis=0), axis=1)
+    total = float(seg.sum())
+    s0 = 0.5*(total - p["blankWidth"])
+    s1 = s0 + p["blankWidth"]
+    corners = np.concatenate([[0.0], np.cumsum(seg)])
+    knots = [s0] + [c for c in corners if s0 < c < s1] + [s1]
+    s = []
+    for a, b in zip(knots[:-1], knots[1:]):
+        n = max(int(round((b - a)/dFace)), 1)
+        s += list(np.linspace(a, b, n + 1)[:-1])
+    s.append(s1)
+    return np.array([pointAtArc(mid, si) for si in s])
+
+
+def syntheticSheet(width=5e-3, dFace=2.5e-3, Tcore=560.45,
+                   Ttool=423.15, nLayers=11, displacement=0.25e-3, **kw):
+    """A formed sheet as the forming stage would leave it at 8.0 s, for
+    developing the flow case without the forming run: the blank laid on
+    the lower tool (mid-surface h/2 above it), h = blankThickness (on
+    the walls at most the normal gap at the press displacement), a
+    strip of the given width in y (from -width/2 to +width/2), T through
+    the thickness with cold skins (lower side 8 s and upper side 1 s of
+    tool contact: erf profiles, surfaces at 30 % and 60 % of the way from
+    the tool to the core temperature), X = 0, A random in the plane of
+    the sheet.  Returns (points, faces, data) for sheetio.write_sheet."""
+    from math import erf
+    p = _params(**kw)
+    xz = blankMidSurface(dFace, displacement, **kw)
+    n = len(xz)
+    y0, y1 = -0.5*width, 0.5*width
+    pts = np.array([(x, y0, z) for x, z in xz] + [(x, y1, z) for x, z in xz])
+    faces = [(i, i + 1, n + i + 1, n + i) for i in range(n - 1)]
+    nf = len(faces)
+    h = p["blankThickness"]
+    alpha = 0.35/(1709.0*1200.0)        # card's kappaThickness/(rho Cp)
+    zeta = np.linspace(-0.5*h, 0.5*h, nLayers)
+
+    def skin(dist, t, surface):
+        # erf profile from the surface value to the core
+        return surface + (Tcore - surface)*np.array(
+            [erf(d/(2.0*math.sqrt(alpha*t))) for d in dist])
+
+    lowerS = Ttool + 0.3*(Tcore - Ttool)
+    upperS = Ttool + 0.6*(Tcore - Ttool)
+    Tl = np.minimum(skin(zeta + 0.5*h, 8.0, lowerS),
+                    skin(0.5*h - zeta, 1.0, upperS))
+    # A: isotropic in the plane of each face (t along, y across)
+    A = []
+    for i in range(nf):
+        t = np.array([xz[i + 1][0] - xz[i][0], 0.0, xz[i + 1][1] - xz[i][1]])
+        t /= np.linalg.norm(t)
+        e = np.array([0.0, 1.0, 0.0])
+        a = 0.5*(np.outer(t, t) + np.outer(e, e))
+        A.append((a[0, 0], a[0, 1], a[0, 2], a[1, 1], a[1, 2], a[2, 2]))
+    # Thickness of the segment each face lies on
+    hSeg = sheetThickness(displacement, **kw)
+    lo = lowerProfile(**kw)
+    hf = np.empty(nf)
+    for i in range(nf):
+        xm = 0.5*(xz[i][0] + xz[i + 1][0])
+        hf[i] = hSeg[min(np.searchsorted(lo[:, 0], xm) - 1, len(hSeg) - 1)]
+    data = {
+        "h": hf,
+        "T": np.full(nf, float(np.mean(Tl))),
+        "theta": np.zeros(nf),
+        "A": np.array(A),
+        "Tlayers": np.tile(Tl, (nf, 1)),
+    }
+    return pts, faces, data
