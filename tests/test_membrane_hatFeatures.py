@@ -215,6 +215,8 @@ def test_drop_on_tool_half_thickness(tmp_path, foam_env):
     mon = read_monitor(case)
     # unclamped: no enclosed volume (written 0)
     assert np.all(mon["enclosedVolume"] == 0)
+    # the resting nodes stay in contact (no flicker at the tolerance)
+    assert np.all(mon["contactFraction"][mon["time"] > 0.05] == 1)
 
 
 def test_squeeze_between_tools(tmp_path, foam_env):

@@ -864,9 +864,12 @@ void Foam::membraneSheet::contact
         vNew = vTool;
     }
 
+    // With an offset, a node pressing on the tool (vn < 0) within the
+    // tolerance is put on the offset surface, so that it does not hover
+    // at the edge of the tolerance as the thickness changes
     point xNew = xOld[i] + dt*vNew;
     const scalar dNew = ((xNew - xs) & n) - o;
-    if (dNew < 0)
+    if (dNew < 0 || (o > 0 && vn < 0))
     {
         xNew -= dNew*n;
     }
