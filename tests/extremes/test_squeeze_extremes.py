@@ -6,9 +6,8 @@ stefanPlanar (melt strip and air).  Each run must end either with bounded,
 finite fields (0 <= alpha.melt <= 1 within the solver's alphaTolerance
 0.01, finite p, U, T, a positive gap) or with a clear error message (FOAM
 FATAL ERROR): never NaN, a hang (every run has a timeout) or a crash.
-conftest.py prints the matrix at the end.  A restart test checks that a
-run stopped and restarted from latestTime ends with the fields of an
-uninterrupted run.
+conftest.py prints the matrix at the end.  The restart and SIGKILL tests
+are in test_squeeze_restart.py.
 """
 
 import math
@@ -186,30 +185,33 @@ def test_melt_viscosity(tmp_path, foam_env, request, eta):
 # Viscosity ratio melt/air up to 1e12 (stefanPlanar: melt strip and air)
 # ---------------------------------------------------------------------------
 
-@pytest.mark.parametrize("ratio", [
-    1e4,
-    pytest.param(1e8, marks=pytest.mark.xfail(
-        strict=True, reason="known solver defect (issue 7, reported to "
-        "the lead): with viscosityRatioMin 1e-8 (eta 1e4 Pa s, air "
-        "1e-4 Pa s) squeezeFlowFoam dies by SIGFPE in the GAMG coarsest-"
-        "level PCG of the first pressure solve (also on the full "
-        "stefanPlanar mesh), instead of a clear error")),
-    1e12])
+@pytest.mark.parametrize("ratio", [1e4, 1e6, 1e8, 1e10, 1e12])
 def test_viscosity_ratio(tmp_path, foam_env, request, ratio):
-    """The air viscosity floor viscosityRatioMin = 1/ratio, eta = 1e4 Pa s
-    (air 1.8e-5 Pa s: the floor binds up to ratio 5.6e8; ratio 1e12 uses
-    a melt of 1.8e7 Pa s so that eta/mu_air = 1e12), 0.01 s."""
+    """stefanPlanar (melt strip and air) to 0.01 s with the air viscosity
+    floor viscosityRatioMin = 1/ratio and the melt eta = max(1e4, ratio
+    1.8e-5) Pa s, so that eta/mu_air = ratio (air 1.8e-5 Pa s; below
+    ratio 5.6e8 the floor sets the air viscosity).  A run that ends must
+    give F/W within 5 % of 8 mu V L^3/h^3 (measured -3.1 % on this half
+    mesh at every ratio up to 1e10: the air's share of the force is nil);
+    a run that cannot honour the ratio must stop with the solver's message
+    naming viscosityRatioMin (measured: ratio 1e12 with eta 1.8e7 Pa s,
+    where the outer iterations diverge), never with a signal."""
     cell(request, "viscosity ratio melt/air", "%g" % ratio)
-    if ratio == 1e8:
-        note(request, "expected failure: SIGFPE in the pressure solve "
-             "(known defect, see the xfail reason)")
     case = film_case(tmp_path, "ratio", tutorial=PLANAR, end=0.01)
-    eta = 1e4 if ratio < 1e12 else 1.8e7
+    eta = max(1e4, ratio*1.8e-5)
     set_eta(case, eta)
     set_entry(case / "constant" / "squeezeFlowProperties",
               "viscosityRatioMin", "%g" % (1.0 / ratio))
     code, log = solve(foam_env, case, timeout=600)
-    check(request, code, log, case)
+    f = check(request, code, log, case)
+    if f is None:
+        assert "viscosityRatioMin" in log, log[-3000:]
+    else:
+        L = 0.012*0.002/f["gap"]
+        exact = 8*eta*1e-3*L**3/f["gap"]**3
+        note(request, "F/W %+.2f %% of the closed form (eta %g Pa s)"
+             % (100*(f["force"]/exact - 1), eta))
+        assert f["force"] == pytest.approx(exact, rel=0.05)
 
 
 # ---------------------------------------------------------------------------
@@ -273,43 +275,3 @@ def test_tait_stiffness(tmp_path, foam_env, request, B):
         "object materialProperties; }\n" + tait_card(B))
     code, log = solve(foam_env, case)
     check(request, code, log, case)
-
-
-# ---------------------------------------------------------------------------
-# Restart from latestTime
-# ---------------------------------------------------------------------------
-
-def test_restart(tmp_path, foam_env, request):
-    """stefanFilm to 0.2 s in one run, and stopped at 0.1 s (written) and
-    restarted from latestTime: the same fields at 0.2 s within 1e-8
-    relative.  writePrecision 17 so that the restart reads the exact
-    state (the tutorial's 10 digits would give a 1e-10 relative
-    difference by themselves)."""
-    cell(request, "restart", "stop at 0.1 s, latestTime, end 0.2 s")
-    cases = {}
-    for name in ["whole", "restart"]:
-        case = film_case(tmp_path, name, end=0.2)
-        cd = case / "system" / "controlDict"
-        set_entry(cd, "writeInterval", "0.1")
-        set_entry(cd, "writePrecision", "17")
-        set_entry(cd, "timePrecision", "12")
-        cases[name] = case
-    code, log = solve(foam_env, cases["whole"])
-    assert code == 0, log[-3000:]
-    case = cases["restart"]
-    set_entry(case / "system" / "controlDict", "endTime", "0.1")
-    code, log = solve(foam_env, case)
-    assert code == 0, log[-3000:]
-    cd = case / "system" / "controlDict"
-    set_entry(cd, "endTime", "0.2")
-    set_entry(cd, "startFrom", "latestTime")
-    code, log = run(foam_env, ["squeezeFlowFoam"], case)
-    assert code == 0, log[-3000:]
-    worst = 0.0
-    for name in ["U", "p", "alpha.melt"]:
-        a = internal_values(latest_time(cases["whole"]) / name)
-        b = internal_values(latest_time(case) / name)
-        scale = max(np.max(np.abs(a)), 1e-300)
-        worst = max(worst, float(np.max(np.abs(a - b)) / scale))
-    note(request, "max relative field difference %.3g" % worst)
-    assert worst <= 1e-8

@@ -1,5 +1,9 @@
 // Stop a run that goes unbounded: restore the last good time step, write
-// it, and name the field that failed
+// it, and name the field that failed.  Included at the end of a step and,
+// with checkStage "outer iteration", after every pressure correction, so
+// that pressure-velocity iterations that diverge within a step (an
+// extreme melt/air viscosity contrast) stop with this message before the
+// pressure solver overflows
 {
     word failedField;
     string reason;
@@ -26,7 +30,11 @@
         failedField = alpha1.name();
         reason = "outside [0, 1] by more than alphaTolerance";
     }
-    else if (!finite(pMinNow) || !finite(pMaxNow) || pMaxNow <= 0)
+    else if
+    (
+        !finite(pMinNow) || !finite(pMaxNow)
+     || (checkStage != "outer iteration" && pMaxNow <= 0)
+    )
     {
         failedField = p.name();
         reason = "not finite";
@@ -77,7 +85,9 @@
             runTime.timeIndex() - 1
         );
         mesh.movePoints(pointsOld);
+        thePress.revert();
         runTime.writeNow();
+        #include "writeSolverState.H"
 
         FatalErrorInFunction
             << "Field " << failedField << " went unbounded at t = "
@@ -86,6 +96,20 @@
             << ", " << pMaxNow << "] Pa, max |U| " << UMaxNow
             << " m/s, T in [" << TMinNow << ", " << TMaxNow << "] K)."
             << nl << "The last good time " << runTime.timeName()
-            << " has been written." << exit(FatalError);
+            << " has been written." << nl;
+
+        if (checkStage == "outer iteration")
+        {
+            FatalError
+                << "The pressure-velocity (outer) iterations diverged"
+                << " within the time step: the melt/air viscosity contrast"
+                << " is too large for the segregated coupling at this melt"
+                << " viscosity; raise the air viscosity floor (entry"
+                << " viscosityRatioMin of the air dictionary in "
+                << squeezeFlowProperties.objectPath() << ", now "
+                << airViscosityRatioMin << ") or lower maxCo." << nl;
+        }
+
+        FatalError << exit(FatalError);
     }
 }

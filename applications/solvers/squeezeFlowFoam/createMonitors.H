@@ -16,6 +16,31 @@ scalar ventEnthalpyOutflow = 0;
 // bounded MULES flux alphaPhi1: meltMass + meltMassOut is conserved
 scalar meltMassOut = 0;
 
+// A restart continues the sums of the time it starts from
+{
+    IOobject stateIO
+    (
+        "squeezeFlowState",
+        runTime.timeName(),
+        "uniform",
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+
+    if (stateIO.typeHeaderOk<IOdictionary>(true))
+    {
+        const IOdictionary solverState(stateIO);
+        Info<< "Restart: monitor sums from " << solverState.objectPath()
+            << nl << endl;
+        meltMassOut = solverState.get<scalar>("meltMassOut");
+        heatFromTools = solverState.get<scalar>("heatFromTools");
+        sourceHeat = solverState.get<scalar>("sourceHeat");
+        ventEnthalpyOutflow = solverState.get<scalar>("ventEnthalpyOutflow");
+    }
+}
+
 if (Pstream::master())
 {
     const auto openMonitor =

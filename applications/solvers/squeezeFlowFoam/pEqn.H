@@ -83,22 +83,17 @@
           - fvm::laplacian(rAtUf, p)
         );
 
-        if (pEqnComp1.valid())
-        {
-            solve
-            (
-                pEqnComp1() + pEqnComp2() + pEqnIncomp,
-                mesh.solver(p.select(pimple.finalInnerIter()))
-            );
-        }
-        else
-        {
-            solve
-            (
-                pEqnComp2() + pEqnIncomp,
-                mesh.solver(p.select(pimple.finalInnerIter()))
-            );
-        }
+        // Solved for the increment of p (pressureIncrementMatrix.H): the
+        // linear solvers' residual normalisation would otherwise weigh the
+        // compressible air rows with the mean melt pressure
+        pressureIncrementMatrix pEqn
+        (
+            pEqnComp1.valid()
+          ? pEqnComp1() + pEqnComp2() + pEqnIncomp
+          : pEqnComp2() + pEqnIncomp
+        );
+
+        pEqn.solveIncrement(mesh.solver(p.select(pimple.finalInnerIter())));
 
         if (pimple.finalNonOrthogonalIter())
         {
@@ -125,6 +120,12 @@
         }
     }
 
+    // Diverging outer iterations stop here with a clear message
+    {
+        const word checkStage("outer iteration");
+        #include "checkFields.H"
+    }
+
     // Under-relaxation of the outer (SIMPLE) iterations: fvSolution
     // relaxationFactors fields p (the flux above is the unrelaxed one)
     p.relax();
@@ -134,6 +135,16 @@
         Info<< "p in [" << gMin(p.primitiveField()) << ", "
             << gMax(p.primitiveField()) << "] Pa, |U| max "
             << gMax(mag(U.primitiveField())()) << " m/s" << endl;
+
+        // Where the largest velocity is (serial diagnostics)
+        const scalarField magU(mag(U.primitiveField()));
+        const label celli = findMax(magU);
+        if (celli >= 0)
+        {
+            Info<< "    max |U| at " << mesh.C()[celli] << ": alpha "
+                << alpha1[celli] << ", mu " << mu[celli] << ", A "
+                << UEqn.A()()[celli] << ", U " << U[celli] << endl;
+        }
     }
 
     // Flux relative to the moving mesh for the transport equations

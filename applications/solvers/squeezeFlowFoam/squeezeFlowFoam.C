@@ -58,6 +58,8 @@ Description
 #include "fibreOrientationModel.H"
 #include "coefficients.H"
 #include "materialTransport.H"
+#include "pressureIncrementMatrix.H"
+#include "IFstream.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -72,6 +74,7 @@ int main(int argc, char *argv[])
     #include "postProcess.H"
 
     #include "setRootCaseLists.H"
+    #include "incompleteTimes.H"
     #include "createTime.H"
     #include "createMesh.H"
 
@@ -136,10 +139,18 @@ int main(int argc, char *argv[])
         thePress.updateForce(p, mu, U);
         Info<< "Press: force = " << thePress.force() << " N" << endl;
 
-        #include "checkFields.H"
+        {
+            const word checkStage("end of step");
+            #include "checkFields.H"
+        }
         #include "writeMonitors.H"
 
         runTime.write();
+
+        if (runTime.writeTime())
+        {
+            #include "writeSolverState.H"
+        }
 
         runTime.printExecutionTime(Info);
     }

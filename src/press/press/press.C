@@ -93,7 +93,7 @@ Foam::scalar Foam::press::profileDisplacement(const scalar t) const
         return profile_->value(t);
     }
 
-    return profile_->integrate(mesh_.time().startTime().value(), t);
+    return profile_->integrate(tStart_, t);
 }
 
 
@@ -117,10 +117,80 @@ Foam::scalar Foam::press::profileVelocity
 }
 
 
+bool Foam::press::readState()
+{
+    IOobject io
+    (
+        "pressState",
+        mesh_.time().timeName(),
+        "uniform",
+        mesh_,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+
+    if (!io.typeHeaderOk<IOdictionary>(true))
+    {
+        return false;
+    }
+
+    const IOdictionary dict(io);
+
+    const scalar gap = formFlow::readPositiveCoeff(dict, "gap");
+
+    // The mesh of the restart time must be the one the state belongs to
+    if (mag(gap - gap0_) > 1e-6*gap0_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry gap " << gap << " m does not match the gap " << gap0_
+            << " m of the mesh at time " << mesh_.time().timeName()
+            << " (polyMesh/points of another time?)" << nl
+            << exit(FatalIOError);
+    }
+
+    const word mode(dict.get<word>("controlMode"));
+    if (mode == "profile")
+    {
+        mode_ = controlMode::profile;
+    }
+    else if (mode == "force")
+    {
+        mode_ = controlMode::force;
+    }
+    else
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry controlMode: unknown mode " << mode
+            << "; valid modes are (profile force)" << nl << exit(FatalIOError);
+    }
+
+    gap_ = gap;
+    velocity_ = formFlow::readNonNegativeCoeff(dict, "velocity");
+    force_ = dict.get<scalar>("force");
+
+    return true;
+}
+
+
+void Foam::press::storeState()
+{
+    state_.set("time", mesh_.time().value());
+    state_.set("gap", gap_);
+    state_.set("velocity", velocity_);
+    state_.set("force", force_);
+    state_.set
+    (
+        "controlMode",
+        word(mode_ == controlMode::force ? "force" : "profile")
+    );
+}
+
+
 void Foam::press::checkProfile() const
 {
     const Time& runTime = mesh_.time();
-    const scalar tStart = runTime.startTime().value();
+    const scalar tStart = tStart_;
     const scalar tEnd = runTime.endTime().value();
     const word key(displacementProfile_ ? "displacement" : "velocity");
 
@@ -193,7 +263,24 @@ Foam::press::press(fvMesh& mesh)
     force_(0),
     displacement0_(0),
     mode_(controlMode::profile),
-    file_(nullptr)
+    file_(nullptr),
+    tStart_(mesh.time().value()),
+    state_
+    (
+        IOobject
+        (
+            "pressState",
+            mesh.time().timeName(),
+            "uniform",
+            mesh,
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        )
+    ),
+    gapOld_(0),
+    velocityOld_(0),
+    forceOld_(0),
+    modeOld_(controlMode::profile)
 {
     Info<< "Reading the press " << objectPath() << endl;
 
@@ -286,8 +373,11 @@ Foam::press::press(fvMesh& mesh)
             << exit(FatalIOError);
     }
 
-    displacement0_ = profileDisplacement(mesh.time().startTime().value());
+    displacement0_ = profileDisplacement(tStart_);
     checkProfile();
+
+    const bool restarted = readState();
+    storeState();
 
     // Relative height of every point from its distances to the tools
     const pointField lowerPoints(allPatchPoints(lowerPatch_));
@@ -312,7 +402,14 @@ Foam::press::press(fvMesh& mesh)
     }
 
     Info<< "    gap " << gap0_ << " m, final gap " << finalGap_
-        << " m, maxForce " << maxForce_ << " N" << nl << endl;
+        << " m, maxForce " << maxForce_ << " N" << endl;
+    if (restarted)
+    {
+        Info<< "    restart from " << state_.objectPath() << ": closing speed "
+            << velocity_ << " m/s, force " << force_ << " N, control "
+            << (mode_ == controlMode::force ? "force" : "profile") << endl;
+    }
+    Info<< endl;
 
     if (Pstream::master())
     {
@@ -365,6 +462,11 @@ void Foam::press::move()
 
     const scalar Vprofile = max(profileVelocity(t0, t1), scalar(0));
 
+    gapOld_ = gap_;
+    velocityOld_ = velocity_;
+    forceOld_ = force_;
+    modeOld_ = mode_;
+
     scalar V = Vprofile;
     if (mode_ == controlMode::force)
     {
@@ -382,9 +484,20 @@ void Foam::press::move()
 
     gap_ -= V*deltaT;
     velocity_ = V;
+    storeState();
 
     const scalar delta = gap_ - gap0_;
     mesh_.movePoints(points0_ + (delta*s_)*gapDir_);
+}
+
+
+void Foam::press::revert()
+{
+    gap_ = gapOld_;
+    velocity_ = velocityOld_;
+    force_ = forceOld_;
+    mode_ = modeOld_;
+    storeState();
 }
 
 
@@ -420,6 +533,8 @@ Foam::scalar Foam::press::updateForce
             << maxForce_ << " N at t = " << mesh_.time().value()
             << " s: switching to force control" << endl;
     }
+
+    storeState();
 
     return force_;
 }

@@ -26,6 +26,11 @@ Description
     (the closing speed is adjusted each step, never faster than the
     profile).  The motion stops at finalGap (the part thickness).
 
+    The press state (gap, closing speed, force, control mode) is written
+    with the fields at every write time to <time>/uniform/pressState and
+    read back when a run starts from a time that holds it (restart), so
+    that force control survives a restart.
+
     The mesh between the tools is compressed with the gap: every point
     moves along the gap direction by the upper-tool displacement times its
     relative height s = dL/(dL + dU), dL and dU its distances to the
@@ -153,6 +158,18 @@ private:
         //- Output file postProcessing/pressForce/<startTime>/pressForce.dat
         autoPtr<OFstream> file_;
 
+        //- Time the run started from [s]
+        scalar tStart_;
+
+        //- The state written at every write time, <time>/uniform/pressState
+        IOdictionary state_;
+
+        //- State before the last move(), for revert() [m, m/s, N]
+        scalar gapOld_;
+        scalar velocityOld_;
+        scalar forceOld_;
+        controlMode modeOld_;
+
 
     // Private Member Functions
 
@@ -176,6 +193,13 @@ private:
 
         //- Profile closing speed over the step (t0, t1) [m/s]
         scalar profileVelocity(const scalar t0, const scalar t1) const;
+
+        //- Read the state of a restart from <startTime>/uniform/pressState
+        //  if present; true if read
+        bool readState();
+
+        //- Copy the state into state_ (written with the fields)
+        void storeState();
 
 
 public:
@@ -264,6 +288,10 @@ public:
         //  time and move the mesh points (fvMesh::movePoints, so that
         //  mesh.phi() holds the mesh fluxes of the step)
         void move();
+
+        //- Undo the last move(): the state of the previous time step (the
+        //  solver puts the mesh points back itself)
+        void revert();
 
         //- Compute the press force [N] on the upper tool from the absolute
         //  pressure p [Pa], the dynamic viscosity mu [Pa s] and U [m/s]:

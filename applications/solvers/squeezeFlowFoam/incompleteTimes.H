@@ -1,0 +1,68 @@
+// A run restarted from latestTime must not start from a time directory a
+// killed run left half written.  squeezeFlowFoam writes
+// uniform/squeezeFlowState (with writeComplete) after every other object of
+// a write time (writeSolverState.H); with startFrom latestTime, a latest
+// time directory other than the oldest (the initial conditions) that lacks
+// it, or that lacks p, is moved aside to <time>.incomplete (not deleted),
+// with a warning, until a complete one is the latest.  Serial runs only:
+// the processor directories of a decomposed case are left alone.
+if (!Pstream::parRun())
+{
+    const fileName casePath(args.path());
+    const fileName controlDictPath(casePath/"system"/"controlDict");
+
+    word startFrom("startTime");
+    if (isFile(controlDictPath))
+    {
+        IFstream is(controlDictPath);
+        const dictionary controlDict(is);
+        controlDict.readIfPresent("startFrom", startFrom);
+    }
+
+    if (startFrom == "latestTime")
+    {
+        const auto complete = [](const fileName& dir)
+        {
+            const fileName stateFile(dir/"uniform"/"squeezeFlowState");
+            if (!isFile(stateFile) || !isFile(dir/"p"))
+            {
+                return false;
+            }
+            IFstream is(stateFile);
+            string line;
+            while (is.good() && is.getLine(line))
+            {
+                if (line.find("writeComplete") != string::npos)
+                {
+                    return true;
+                }
+            }
+            return false;
+        };
+
+        instantList times(TimePaths::findTimes(casePath));
+
+        for (label i = times.size() - 1; i >= 1; --i)
+        {
+            const fileName dir(casePath/times[i].name());
+            if (complete(dir))
+            {
+                break;
+            }
+
+            const fileName aside(dir + ".incomplete");
+            if (exists(aside))
+            {
+                rmDir(aside);
+            }
+            mv(dir, aside);
+
+            WarningInFunction
+                << "Time directory " << times[i].name() << " is incomplete"
+                << " (no uniform/squeezeFlowState with writeComplete, or no"
+                << " p: the run stopped while writing it); moved to "
+                << aside.name() << ", restarting from an earlier time"
+                << endl;
+        }
+    }
+}
