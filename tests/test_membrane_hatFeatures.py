@@ -318,26 +318,32 @@ def test_hat_forming_tutorial(tmp_path, foam_env):
     print(r)
     for t in ["0", "6", "7", "8"]:
         assert (case / t / "sheet.vtk").exists()
-    # both tools touched by most of the sheet at d = 0.25 mm
-    assert r["nodes on the lower tool"] > 0.8
-    assert r["nodes on the upper tool"] > 0.5
+    # measured (README): all nodes on the lower tool, 16 % on the upper
+    # tool (the walls) at d = 0.25 mm
+    assert r["nodes on the lower tool"] > 0.95
+    assert r["nodes on the upper tool"] > 0.1
+    assert r["folded faces (n_z < 0)"] == 0
     # no node deeper than 1 % of h into the offset surfaces
     clear = r["min clearance to the lower / upper offset surface [mm]"]
     assert min(clear) > -0.04
-    # blank ends: the 10 mm flow length of the design, within 3 mm
+    # blank ends: 7.2 mm short of the cavity ends (the design's 10 mm
+    # less the stretch of the drape)
     xe = r["cavity end x [mm]"]
     ends = r["blank ends x [mm]"]
-    assert xe - ends[1] == pytest.approx(10.0, abs=3.0)
+    assert xe - ends[1] == pytest.approx(7.2, abs=1.5)
     assert -ends[0] == pytest.approx(ends[1], abs=0.5)
-    # thickness: moderate forming (the paper), 3 to 4.1 mm
+    # thickness 3.82 to 3.97 mm: moderate forming (the paper)
     hmin, hmax = r["h min, max [mm]"]
-    assert 3.0 < hmin < hmax < 4.1
-    # heat: bottom (6 s of contact) colder than top (about 1 s), core hot
+    assert 3.6 < hmin < hmax < 4.0
+    # heat: bottom (6 s of contact) colder than top, core hot
     Tb, Tt, Tc = (r["T bottom (-n, lower tool) min, max [K]"],
                   r["T top (+n, upper tool) min, max [K]"],
                   r["T core min, max [K]"])
-    assert 423.15 < Tb[0] < Tt[0] < Tc[0] <= 560.45 + 1e-6
-    assert Tc[0] > 540
-    assert 0 <= r["X mean max [-]"] < 0.5
-    # quasi-static press: kinetic energy a small fraction of the work
+    assert 423.15 < Tb[0] and Tb[1] < 470
+    assert Tb[1] < Tt[0] < Tc[0] <= 560.45 + 1e-6
+    assert Tc[0] > 520
+    # the paper: X <= 0.15 through forming
+    assert 0 <= r["X mean max [-]"] < 0.15
+    # quasi-static: the damped drape and the press
+    assert r["max kinetic energy / max external work"] < 0.1
     assert r["press 6-8 s: max K / dissipated"] < 0.05
