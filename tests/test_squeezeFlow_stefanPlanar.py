@@ -8,17 +8,23 @@ F/W = 8 mu V L^3/h^3 for the whole strip; the tutorial's forceScale turns
 the force on the half-mesh of depth 1 mm into F/W.
 
 The tutorial is copied into tmp_path and run there; numbers are compared
-with bands whose origin is written beside them.
+with bands whose origin is written beside them.  The free front is not
+flat: the end-corrected closed form of scripts/pylib/stefanTheory.py
+(pressurised length L - c h) is the reference of the refinement study.
 """
 
 import pathlib
 import re
 import shutil
+import sys
 
 import numpy as np
 import pytest
 
 from conftest import REPO, run_app
+
+sys.path.insert(0, str(REPO / "scripts" / "pylib"))
+import stefanTheory  # noqa: E402
 
 TUTORIAL = REPO / "tutorials" / "squeezeFlow" / "stefanPlanar"
 
@@ -65,6 +71,51 @@ def force_error(case):
     return d, L/h, d["force"]/F_exact - 1
 
 
+def prepare_short(tmp_path, foam_env, LbyH, travel, nGap, name):
+    """A short run of the tutorial that ends at h = 1 mm with L/h = LbyH
+    after the front has travelled `travel` final gaps (flat initial front
+    at L0 = (LbyH - travel) mm, h0 = LbyH/(LbyH - travel) mm), air up to
+    4 mm beyond L, square cells of h/(nGap/2) along x."""
+    dx = 2.0/nGap                                   # [mm]
+    nMelt = int(round((LbyH - travel)/dx))
+    nAir = int(round((travel + 4)/dx))
+    L0 = nMelt*dx
+    h0 = LbyH/L0
+    case = tmp_path / name
+    shutil.copytree(TUTORIAL, case)
+    shutil.copytree(case / "0.orig", case / "0")
+    bm = case / "system" / "blockMeshDict"
+    for key, value in [("L0", "%.12g" % L0), ("Lx", "%.12g" % (L0 + nAir*dx)),
+                       ("h0", "%.12g" % h0), ("nMelt", nMelt),
+                       ("nAir", nAir), ("nGap", nGap)]:
+        set_entry(bm, key, value)
+    sf = case / "system" / "setFieldsDict"
+    sf.write_text(re.sub(r"box \(-1 -1 -1\) \(\S+ 1 1\)",
+                         "box (-1 -1 -1) (%.12g 1 1)" % (L0*1e-3),
+                         sf.read_text()))
+    cd = case / "system" / "controlDict"
+    set_entry(cd, "endTime", "%.12g" % (h0 - 1))   # V = 1 mm/s
+    set_entry(cd, "writeInterval", "%.12g" % ((h0 - 1)/4))
+    # The outer iterations of the short cases diverge at the default
+    # 0.01 s (measured at L/h = 10): 2e-3 s, Courant-limited anyway
+    set_entry(cd, "maxDeltaT", "2e-3")
+    run_app(foam_env, ["blockMesh"], case)
+    run_app(foam_env, ["setFields"], case)
+    return case, L0*1e-3, h0*1e-3
+
+
+def short_run_error(case, L0, h0):
+    """Final L/h and force error against the flat-front and the
+    cap-corrected closed forms."""
+    d = load_dat(case / "postProcessing" / "pressForce" / "0"
+                 / "pressForce.dat")
+    h, V, F = d["gap"][-1], d["velocity"][-1], d["force"][-1]
+    L = stefanTheory.planarLength(L0, h0, h)
+    flat = F/stefanTheory.planarForce(MU, V, L, h) - 1
+    cap = F/stefanTheory.planarForceEndCorrected(MU, V, L, h) - 1
+    return L/h, flat, cap
+
+
 def set_entry(path, key, value):
     """Replace the value of a top-level 'key value;' entry."""
     text = pathlib.Path(path).read_text()
@@ -95,26 +146,59 @@ def test_force_against_lubrication_theory(default_run):
     d, LbyH, err = force_error(case)
     sel = LbyH >= 10
     assert sel.sum() > 50
-    # Band set from measurement: the error on the default mesh (16 cells
-    # across the gap) is -14.8 % to -12.5 % for L/h >= 10 (README,
-    # "Measured", re-measured with the meltMassOut monitor in place); it
-    # is set by the melt front (wall rows of the VoF front lag the
-    # mid-gap front by 1.0 h at L/h = 10.7 and 3.5 h at L/h = 24), which
-    # lubrication theory replaces by a flat front at L.  Issue 3's 3 %
-    # band is met on stefanFilm instead (test_squeezeFlow_stefanFilm.py).
-    # The band (0 to -17 %, about 2 % beyond the measured range) catches
-    # any regression of the pressure-velocity coupling, which would show
-    # as tens of per cent; the no-slip wall option, measured -17.4 %,
-    # would fail it.
+    # Band set from measurement: on the default mesh (16 cells across the
+    # gap) the force is -14.8 % to -12.4 % below the flat-front formula for
+    # L/h >= 10 (README, "Measured").  Two parts: the end effect of the
+    # free front (pressurised length L - c h, c = 0.48 from the
+    # refinement study below, about -3 c h/L) and air trapped in the
+    # tool-adjacent cell row behind the front (alpha 0.63-0.72 there, a
+    # layer one cell thick that slips; it grows with the front's travel
+    # and thins with the mesh).  The band (0 to -17 %) catches any
+    # regression of the pressure-velocity coupling (tens of per cent); the
+    # no-slip wall option, measured -17.4 %, fails it.
     assert err[sel].max() < 0.0, err[sel].max()
     assert err[sel].min() > -0.17, err[sel].min()
+    # Against the cap-corrected closed form (c = pi/8, stefanTheory) the
+    # error is -4.0 % at L/h = 10.7 and -8.0 % at L/h = 24 on this mesh
+    # (the trapped air): band -10 % to 0
+    h = d["gap"][sel]
+    L = stefanTheory.planarLength(L0, H0, h)
+    cap = d["force"][sel]/stefanTheory.planarForceEndCorrected(
+        MU, d["velocity"][sel], L, h) - 1
+    assert cap.max() < 0.0 and cap.min() > -0.10, (cap.min(), cap.max())
     # Flat initial front: the first step has no fountain region yet, and
-    # the force there must match the closed form within 1 % (measured
-    # +0.4 %).
+    # the force there must match the flat-front formula within 1 %
+    # (measured +0.4 %).
     assert abs(err[0]) < 0.01, err[0]
     # The press followed its velocity profile, no force control
     assert np.all(d["controlMode"] == 0)
     assert d["gap"][-1] == pytest.approx(1e-3, rel=1e-9)
+
+
+def test_pressurised_length(default_run):
+    """The mid-plane pressure returns to ambient at the melt front: the
+    pressure is carried up to the front, the deficit is not a short
+    pressurised length."""
+    case, log = default_run
+    text = (case / "1" / "p").read_text()
+    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(",
+                  text)
+    n = int(m.group(1))
+    p = np.array(text[m.end():text.index(")", m.end())].split(), float)[:n]
+    nMelt, nAir, nGap = 96, 128, 16
+    P = np.hstack([p[:nMelt*nGap].reshape(nGap, nMelt),
+                   p[nMelt*nGap:].reshape(nGap, nAir)]) - 1e5
+    x = np.hstack([(np.arange(nMelt) + 0.5)*12e-3/nMelt,
+                   12e-3 + (np.arange(nAir) + 0.5)*16e-3/nAir])
+    mid = P[nGap//2 - 1:nGap//2 + 1].mean(axis=0)
+    # Lubrication centre pressure 6 mu V L^2/h^3 at h = 1 mm, L = 24 mm:
+    # measured 0.894 of it (L - 1.31 h)
+    p0 = 6*MU*1e-3*0.024**2/1e-9
+    assert 0.85 < mid[0]/p0 < 0.93, mid[0]/p0
+    # Where the mid-plane pressure falls to 1 % of the centre value:
+    # measured L - 0.03 h at h = 1 mm (L = 24 mm); band L - 0.3 h to L + h
+    i = np.nonzero(mid < 0.01*mid[0])[0][0]
+    assert 0.0237 < x[i] < 0.025, x[i]
 
 
 def test_melt_mass_conserved(default_run):
@@ -251,25 +335,56 @@ def test_unbounded_run_stops(tmp_path, foam_env):
 
 # Slow tier: refinement and parallel
 
-@pytest.mark.skip(reason="not met: the force error is set by the melt front "
-                  "(wall-row lag of the VoF front, 3.5 h behind the "
-                  "mid-gap front at L/h = 24) and does not fall with "
-                  "refinement: -12.5 % on 16 cells across the gap, -13.2 % "
-                  "on 24 at L/h = 24; no-slip, one-cell slip length and "
-                  "interface-only slip walls do not reduce the lag "
-                  "(README, Measured).  The refinement study of the "
-                  "closed form's exact case is in "
-                  "test_squeezeFlow_stefanFilm.py")
 @pytest.mark.slow
-def test_error_falls_with_refinement(tmp_path, foam_env):
-    errors = []
-    for mesh in [(72, 96, 12), (96, 128, 16), (144, 192, 24)]:
-        case = prepare(tmp_path, foam_env, name="m%d" % mesh[2], mesh=mesh)
+def test_error_converges_to_the_end_effect(tmp_path, foam_env):
+    """Three meshes (8, 16, 32 cells across the gap) of a short run ending
+    at L/h = 10 after 3 gaps of front travel: the error against the
+    flat-front formula falls with refinement and converges to the end
+    effect of the free front, not to zero."""
+    flat, cap = [], []
+    for nGap in (8, 16, 32):
+        case, L0s, h0s = prepare_short(tmp_path, foam_env, 10, 3, nGap,
+                                       "g%d" % nGap)
         run_app(foam_env, ["squeezeFlowFoam"], case)
-        d, LbyH, err = force_error(case)
-        errors.append(abs(err[-1]))
-    # The final (L/h = 24) error must fall monotonically with the mesh
-    assert errors[0] > errors[1] > errors[2], errors
+        LbyH, e, c = short_run_error(case, L0s, h0s)
+        assert LbyH == pytest.approx(10, rel=1e-3)
+        flat.append(e)
+        cap.append(c)
+    # Measured: -18.2 %, -16.3 %, -15.1 % (the trapped-air layer of the
+    # tool cell row thins with the mesh); differences 1.9 % and 1.1 %
+    assert flat[0] < flat[1] < flat[2] < 0, flat
+    d1, d2 = flat[1] - flat[0], flat[2] - flat[1]
+    assert 0 < d2 < d1, (d1, d2)
+    # Richardson limit with the observed order (measured -13.5 %, order
+    # 0.76; -14.0 % at first order): far from zero, the end effect
+    order = np.log2(d1/d2)
+    limit = flat[2] + d2/(2**order - 1)
+    assert -0.16 < limit < -0.11, (limit, order)
+    # It matches the cap-corrected closed form (pressurised length
+    # L - pi h/8, stefanTheory) within 3 % (measured -2.6 %); the finest
+    # mesh is within 5 % (measured -4.4 %)
+    capLimit = (1 + limit)/(1 - np.pi/80)**3 - 1
+    assert abs(capLimit) < 0.03, capLimit
+    assert abs(cap[2]) < 0.05, cap
+
+
+@pytest.mark.slow
+def test_end_effect_scales_with_h_over_L(tmp_path, foam_env):
+    """The same front travel (3 gaps) ending at L/h = 10 and 20: the error
+    against the flat-front formula is c h/L with one c."""
+    errs = {}
+    for LbyH in (10, 20):
+        case, L0s, h0s = prepare_short(tmp_path, foam_env, LbyH, 3, 16,
+                                       "n%d" % LbyH)
+        run_app(foam_env, ["squeezeFlowFoam"], case)
+        errs[LbyH] = short_run_error(case, L0s, h0s)[1]
+    # Measured -16.3 % and -8.0 % (and -4.7 % at L/h = 40, README): the
+    # fit err = -c h/L through the origin gives c = 1.63 (1.59 from 10 and
+    # 20); each error within 15 % of the fit
+    c = stefanTheory.fitInverseLength([0.1, 0.05], [errs[10], errs[20]])
+    assert 1.3 < c < 2.0, (c, errs)
+    for LbyH, e in errs.items():
+        assert abs(e/(-c/LbyH) - 1) < 0.15, (LbyH, e, c)
 
 
 @pytest.mark.slow
