@@ -1,11 +1,16 @@
 """Extremes of squeezeFlowFoam (issue 7, slow tier: ./Alltest --full).
 
-A matrix of short runs on coarse copies of the stefanFilm tutorial (melt
-filling the gap, 80 x 8 cells) and, for the melt/air viscosity ratio, of
-stefanPlanar (melt strip and air).  Each run must end either with bounded,
-finite fields (0 <= alpha.melt <= 1 within the solver's alphaTolerance
-0.01, finite p, U, T, a positive gap) or with a clear error message (FOAM
-FATAL ERROR): never NaN, a hang (every run has a timeout) or a crash.
+A matrix of short runs on coarse (half-mesh) copies of the stefanFilm
+tutorial (melt filling the gap, 80 x 8 cells), of stefanPlanar (melt strip
+and air: viscosity ratio, time-step factor) and of nonIsothermal (PA6GF47
+card, heat, crystallisation and fibres on: crystallisation temperature).
+Each run must end either with bounded, finite fields (0 <= alpha.melt <= 1
+within the solver's alphaTolerance 0.01, 0 <= X <= 1, tr A = 1 within
+1e-6, A positive semi-definite, T between the coldest tool or initial
+value and the hottest initial value plus the latent heat of the
+crystallised share, finite p, U, a positive gap) or with a clear error
+message (FOAM FATAL ERROR): never NaN, a hang (every run has a timeout)
+or a crash (signal).
 conftest.py prints the matrix at the end.  The restart and SIGKILL tests
 are in test_squeeze_restart.py.
 """
@@ -119,17 +124,59 @@ def internal_values(path):
     return values
 
 
+def temperature_bounds(case, Xmax):
+    """[coldest tool or initial value, hottest initial value + latent
+    heat of the crystallised share] [K] from 0/T (every 'uniform v',
+    'Ttool v' of the initial field and its tool conditions).  The latent
+    allowance is Xmax dH/Cp of the PA6GF47 card when thermal and
+    crystallisation are on; viscous heating is off in every cell."""
+    text = (pathlib.Path(case) / "0" / "T").read_text()
+    values = [float(v) for v in
+              re.findall(r"(?:uniform|Ttool)\s+([-+0-9.eE]+)", text)]
+    props = (pathlib.Path(case) / "constant" /
+             "squeezeFlowProperties").read_text()
+    latent = 0.0
+    if re.search(r"(?m)^\s*thermal\s+on;", props) and \
+            re.search(r"(?m)^\s*crystallisation\s+on;", props):
+        card = (REPO / "etc" / "materials" / "PA6GF47").read_text()
+        dH = float(re.search(r"(?m)^\s*dH\s+([-+0-9.eE]+);", card)
+                   .group(1))
+        Cp = float(re.search(r"(?m)^\s*Cp\s+constant\s+([-+0-9.eE]+);",
+                             card).group(1))
+        latent = Xmax*dH/Cp
+    return min(values), max(values) + latent
+
+
 def assert_bounded(case):
-    """Finite p, U, T and alpha.melt in [0, 1] (the solver's
-    alphaTolerance 0.01) at the last written time; returns the ranges."""
+    """At the last written time: finite fields, alpha.melt in [0, 1] (the
+    solver's alphaTolerance 0.01), X in [0, 1], tr A = 1 within 1e-6 and
+    A positive semi-definite (eigenvalues >= -1e-9), T within
+    temperature_bounds (1e-6 relative); returns the ranges."""
     t = latest_time(case)
     ranges = {}
-    for name in ["alpha.melt", "p", "U", "T"]:
+    for name in ["alpha.melt", "p", "U", "T", "X"]:
         v = internal_values(t / name)
         assert np.all(np.isfinite(v)), "%s not finite at %s" % (name, t)
         ranges[name] = (float(v.min()), float(v.max()))
     a = ranges["alpha.melt"]
     assert a[0] >= -0.01 and a[1] <= 1.01, a
+    X = ranges["X"]
+    assert X[0] >= 0 and X[1] <= 1, X
+    Tlow, Thigh = temperature_bounds(case, X[1])
+    T = ranges["T"]
+    assert T[0] >= Tlow*(1 - 1e-6) and T[1] <= Thigh*(1 + 1e-6), \
+        (T, Tlow, Thigh)
+    if (t / "A").is_file():
+        A = internal_values(t / "A").reshape(-1, 6)
+        assert np.all(np.isfinite(A)), "A not finite at %s" % t
+        trace = A[:, 0] + A[:, 3] + A[:, 5]
+        full = np.stack([A[:, [0, 1, 2]], A[:, [1, 3, 4]],
+                         A[:, [2, 4, 5]]], axis=1)
+        eig = np.linalg.eigvalsh(full)
+        ranges["trA"] = (float(trace.min()), float(trace.max()))
+        ranges["eigA"] = (float(eig.min()), float(eig.max()))
+        assert np.all(np.abs(trace - 1) <= 1e-6), ranges["trA"]
+        assert eig.min() >= -1e-9, ranges["eigA"]
     return ranges
 
 
@@ -152,8 +199,13 @@ def check(request, code, log, case):
     r = assert_bounded(case)
     f = last_force(case)
     assert f["gap"] > 0 and math.isfinite(f["force"]), f
-    note(request, "alpha %.3g..%.3g, gap %.4g mm, F/W %.4g N/m at t = %g"
-         % (r["alpha.melt"] + (1e3 * f["gap"], f["force"], f["time"])))
+    extra = "; T %.5g..%.5g K, X max %.3g" % (r["T"] + (r["X"][1],))
+    if "eigA" in r:
+        extra += ", tr A - 1 %.1e, min eig A %.1e" % (
+            max(abs(r["trA"][0] - 1), abs(r["trA"][1] - 1)), r["eigA"][0])
+    note(request, "alpha %.3g..%.3g, gap %.4g mm, F/W %.4g N/m at t = %g%s"
+         % (r["alpha.melt"] + (1e3 * f["gap"], f["force"], f["time"],
+                               extra)))
     return f
 
 
@@ -275,3 +327,81 @@ def test_tait_stiffness(tmp_path, foam_env, request, B):
         "object materialProperties; }\n" + tait_card(B))
     code, log = solve(foam_env, case)
     check(request, code, log, case)
+
+
+# ---------------------------------------------------------------------------
+# Heat and crystallisation on: at the crystallisation peak and far below
+# ---------------------------------------------------------------------------
+
+NON_ISOTHERMAL = REPO / "tutorials" / "squeezeFlow" / "nonIsothermal"
+
+
+def card_kinetics():
+    """Kmax [1/s], Tmax [K] (the peak of K(T)), D [K], n of the PA6GF47
+    card's Nakamura model: K(T) = Kmax exp(-4 ln2 (T - Tmax)^2/D^2)."""
+    card = (REPO / "etc" / "materials" / "PA6GF47").read_text()
+    block = card[card.index("NakamuraCoeffs"):]
+    get = lambda key: float(re.search(
+        r"(?m)^\s*%s\s+([-+0-9.eE]+);" % key, block).group(1))
+    return get("Kmax"), get("Tmax"), get("D"), get("n")
+
+
+@pytest.mark.parametrize("where", ["peak", "far below"])
+def test_crystallisation_temperature(tmp_path, foam_env, request, where):
+    """The nonIsothermal tutorial (PA6GF47 card: Tait, Cross-WLF,
+    Nakamura, heat, fibre orientation; melt strip and air) on half its
+    mesh for 0.1 s with the melt, the air and both tools at one
+    temperature: the peak of the card's K(T) (Tmax = 180 C, fastest
+    kinetics) or 100 K below it (K = 2e-14 Kmax; the Cross-WLF melt is
+    about 50 times stiffer).  Bounded (alpha, X, tr A, A psd, T within
+    [tool, initial + X dH/Cp]); at the peak the largest X within 2 % of
+    the isothermal 1 - exp(-(Kmax t)^n) (dK/dT = 0 there, so the latent
+    heating changes nothing), far below X < 1e-9."""
+    Kmax, Tmax, D, n = card_kinetics()
+    T0 = Tmax if where == "peak" else Tmax - 100
+    cell(request, "crystallisation temperature",
+         "%s (%.2f K)" % (where, T0))
+    case = film_case(tmp_path, "cryst", tutorial=NON_ISOTHERMAL, end=0.1)
+    Tfile = case / "0" / "T"
+    text = Tfile.read_text()
+    text = re.sub(r"uniform\s+[-+0-9.eE]+;", "uniform %g;" % T0, text)
+    text = re.sub(r"Ttool(\s+)[-+0-9.eE]+;", r"Ttool\g<1>%g;" % T0, text)
+    Tfile.write_text(text)
+    code, log = solve(foam_env, case)
+    f = check(request, code, log, case)
+    if f is not None:
+        Xmax = float(internal_values(latest_time(case) / "X").max())
+        if where == "peak":
+            exact = 1 - math.exp(-(Kmax * f["time"]) ** n)
+            note(request, "X max %.4g, isothermal peak %.4g" % (Xmax, exact))
+            assert Xmax == pytest.approx(exact, rel=0.02)
+        else:
+            assert Xmax < 1e-9
+
+
+# ---------------------------------------------------------------------------
+# Time-step factor: maxCo = maxAlphaCo from 0.1 to 1.0 of the explicit
+# (MULES) limit Co = 1
+# ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("factor", [0.1, 0.25, 0.5, 1.0])
+def test_time_step_factor(tmp_path, foam_env, request, factor):
+    """stefanPlanar (melt front in air) on half its mesh to 0.1 s with
+    maxCo = maxAlphaCo = factor: bounded (alpha within the MULES bounds
+    at Co = 1 too), and F/W within the stefanPlanar regression band, 0 to
+    -17 % of 8 mu V L^3/h^3 (the lagging VoF front, README; measured
+    -9 % at t = 0.1 s on this mesh)."""
+    cell(request, "time-step factor", "maxCo = maxAlphaCo = %g" % factor)
+    case = film_case(tmp_path, "co", tutorial=PLANAR, end=0.1)
+    cd = case / "system" / "controlDict"
+    set_entry(cd, "maxCo", "%g" % factor)
+    set_entry(cd, "maxAlphaCo", "%g" % factor)
+    code, log = solve(foam_env, case)
+    f = check(request, code, log, case)
+    if f is not None:
+        L = 0.012 * 0.002 / f["gap"]
+        exact = 8 * 1e4 * 1e-3 * L ** 3 / f["gap"] ** 3
+        steps = log.count("\nTime = ")
+        note(request, "F/W %+.2f %% of the closed form, %d steps"
+             % (100 * (f["force"] / exact - 1), steps))
+        assert 0.83 * exact <= f["force"] <= exact
