@@ -3,9 +3,11 @@
 // uniform/squeezeFlowState (with writeComplete) after every other object of
 // a write time (writeSolverState.H); with startFrom latestTime, a latest
 // time directory other than the oldest (the initial conditions) that lacks
-// it, or that lacks p, is moved aside to <time>.incomplete (not deleted),
-// with a warning, until a complete one is the latest.  Serial runs only:
-// the processor directories of a decomposed case are left alone.
+// p, or lacks it while an earlier time holds one (a case written without
+// it, by an older squeezeFlowFoam, is not judged by it), is moved aside to
+// <time>.incomplete (not deleted), with a warning, until a complete one is
+// the latest.  Serial runs only: the processor directories of a
+// decomposed case are left alone.
 if (!Pstream::parRun())
 {
     const fileName casePath(args.path());
@@ -21,10 +23,28 @@ if (!Pstream::parRun())
 
     if (startFrom == "latestTime")
     {
-        const auto complete = [](const fileName& dir)
+        instantList times(TimePaths::findTimes(casePath));
+
+        // Does the case hold the solver state at all?
+        bool stateWritten = false;
+        for (const instant& t : times)
+        {
+            stateWritten = stateWritten
+             || isFile(casePath/t.name()/"uniform"/"squeezeFlowState");
+        }
+
+        const auto complete = [&](const fileName& dir)
         {
             const fileName stateFile(dir/"uniform"/"squeezeFlowState");
-            if (!isFile(stateFile) || !isFile(dir/"p"))
+            if (!isFile(dir/"p"))
+            {
+                return false;
+            }
+            if (!stateWritten)
+            {
+                return true;
+            }
+            if (!isFile(stateFile))
             {
                 return false;
             }
@@ -39,8 +59,6 @@ if (!Pstream::parRun())
             }
             return false;
         };
-
-        instantList times(TimePaths::findTimes(casePath));
 
         for (label i = times.size() - 1; i >= 1; --i)
         {
