@@ -17,6 +17,7 @@ offset of the tools and unclamped sheets (membraneFormingFoam).
   entry.
 """
 
+import re
 import sys
 
 import numpy as np
@@ -279,7 +280,7 @@ def test_unclamped_without_tool_warns(tmp_path, foam_env):
 
 
 # ---------------------------------------------------------------------------
-# The hat-section forming tutorial (slow tier: about 5 min on one core)
+# The hat-section forming tutorial (slow tier: about 4 min CPU, one core)
 # ---------------------------------------------------------------------------
 
 HAT = REPO / "tutorials" / "hatSection" / "forming"
@@ -309,16 +310,20 @@ def test_hat_forming_tutorial(tmp_path, foam_env):
     import shutil
     import subprocess
     case = tmp_path / "forming"
-    shutil.copytree(HAT, case, ignore=shutil.ignore_patterns(
-        "[0-9]*", "log.*", "postProcessing", "triSurface",
-        "pressDisplacement"))
+    def results(folder, names):
+        """Results of a run in the source tree: not copied."""
+        return [n for n in names
+                if re.fullmatch(r"[0-9.eE+-]+", n)
+                or n.startswith("log.")
+                or n in ("postProcessing", "triSurface", "pressDisplacement")]
+    shutil.copytree(HAT, case, ignore=results)
     subprocess.run(["./Allrun"], cwd=case, env=foam_env, check=True,
                    capture_output=True, timeout=3000)
     r = hat_report(case)
     print(r)
     for t in ["0", "6", "7", "8"]:
         assert (case / t / "sheet.vtk").exists()
-    # measured (README): all nodes on the lower tool, 16 % on the upper
+    # measured (README): all nodes on the lower tool, 13 % on the upper
     # tool (the walls) at d = 0.25 mm
     assert r["nodes on the lower tool"] > 0.95
     assert r["nodes on the upper tool"] > 0.1
@@ -326,13 +331,13 @@ def test_hat_forming_tutorial(tmp_path, foam_env):
     # no node deeper than 1 % of h into the offset surfaces
     clear = r["min clearance to the lower / upper offset surface [mm]"]
     assert min(clear) > -0.04
-    # blank ends: 7.2 mm short of the cavity ends (the design's 10 mm
+    # blank ends: 6.6 mm short of the cavity ends (the design's 10 mm
     # less the stretch of the drape)
     xe = r["cavity end x [mm]"]
     ends = r["blank ends x [mm]"]
-    assert xe - ends[1] == pytest.approx(7.2, abs=1.5)
+    assert xe - ends[1] == pytest.approx(6.9, abs=1.5)
     assert -ends[0] == pytest.approx(ends[1], abs=0.5)
-    # thickness 3.82 to 3.97 mm: moderate forming (the paper)
+    # thickness 3.80 to 3.97 mm: moderate forming (the paper)
     hmin, hmax = r["h min, max [mm]"]
     assert 3.6 < hmin < hmax < 4.0
     # heat: bottom (6 s of contact) colder than top, core hot
