@@ -95,11 +95,14 @@ def test_axisymmetric_force_and_mass(tmp_path, foam_env):
     d, RbyH, flat, cap, drift = run_case(tmp_path, foam_env)
     sel = RbyH >= 10
     assert sel.sum() > 50
-    # Band: measured -16.4 % to -18.0 % for R/h >= 10 on the default mesh
+    # Band: measured -16.5 % to -15.1 % for R/h >= 10 on the default mesh
     # (README, Measured): the end effect of the free front plus the air
     # trapped in the tool cell row, as in stefanPlanar; the band (+-2 %
-    # around it) catches regressions
-    assert flat[sel].max() < -0.14, flat[sel].max()
-    assert flat[sel].min() > -0.20, flat[sel].min()
-    # Issue 3: melt mass within 0.5 % (measured -1.1e-4)
+    # around it) catches regressions.  Against the cap-corrected form:
+    # -0.3 % at R/h = 10 to -8.3 % at R/h = 17
+    assert flat[sel].max() < -0.13, flat[sel].max()
+    assert flat[sel].min() > -0.19, flat[sel].min()
+    assert cap[sel].max() < 0.02 and cap[sel].min() > -0.11, \
+        (cap[sel].min(), cap[sel].max())
+    # Issue 3: melt mass within 0.5 % (measured -2.9e-7)
     assert abs(drift) < 5e-3, drift
