@@ -286,11 +286,11 @@ def test_unclamped_without_tool_warns(tmp_path, foam_env):
 HAT = REPO / "tutorials" / "hatSection" / "forming"
 
 
-def hat_report(case):
+def hat_report(case, env):
     """report.py of the tutorial, as a dict of floats or tuples."""
     import subprocess
     out = subprocess.run([sys.executable, str(case / "report.py")],
-                         cwd=case, check=True, capture_output=True,
+                         cwd=case, env=env, check=True, capture_output=True,
                          text=True).stdout
     res = {}
     for line in out.splitlines():
@@ -319,10 +319,13 @@ def test_hat_forming_tutorial(tmp_path, foam_env):
     shutil.copytree(HAT, case, ignore=results)
     subprocess.run(["./Allrun"], cwd=case, env=foam_env, check=True,
                    capture_output=True, timeout=3000)
-    r = hat_report(case)
+    r = hat_report(case, foam_env)
     print(r)
-    for t in ["0", "6", "7", "8"]:
+    # written times 0 (the initial fields) to 8; the sheet file at each
+    # written time of the run (8/sheet.vtk feeds ../flow)
+    for t in ["6", "7", "8"]:
         assert (case / t / "sheet.vtk").exists()
+    assert (case / "0" / "h").exists()
     # measured (README): all nodes on the lower tool, 13 % on the upper
     # tool (the walls) at d = 0.25 mm
     assert r["nodes on the lower tool"] > 0.95
@@ -340,13 +343,16 @@ def test_hat_forming_tutorial(tmp_path, foam_env):
     # thickness 3.80 to 3.97 mm: moderate forming (the paper)
     hmin, hmax = r["h min, max [mm]"]
     assert 3.6 < hmin < hmax < 4.0
-    # heat: bottom (6 s of contact) colder than top, core hot
+    # heat: the bottom (about 6 s on the lower tool) cooled towards the
+    # tool, colder everywhere than the top (free but in the last
+    # 0.05 s) and the core, which stay hot
     Tb, Tt, Tc = (r["T bottom (-n, lower tool) min, max [K]"],
                   r["T top (+n, upper tool) min, max [K]"],
                   r["T core min, max [K]"])
     assert 423.15 < Tb[0] and Tb[1] < 470
-    assert Tb[1] < Tt[0] < Tc[0] <= 560.45 + 1e-6
-    assert Tc[0] > 520
+    assert Tb[1] < Tt[0] and Tb[1] < Tc[0]
+    assert max(Tt[1], Tc[1]) <= 560.45 + 1e-6
+    assert Tc[0] > 520 and Tt[0] > 500
     # the paper: X <= 0.15 through forming
     assert 0 <= r["X mean max [-]"] < 0.15
     # quasi-static: the damped drape and the press
