@@ -350,19 +350,20 @@ def test_error_converges_to_the_end_effect(tmp_path, foam_env):
         assert LbyH == pytest.approx(10, rel=1e-3)
         flat.append(e)
         cap.append(c)
-    # Measured: -18.2 %, -16.3 %, -15.1 % (the trapped-air layer of the
-    # tool cell row thins with the mesh); differences 1.9 % and 1.1 %
+    # Measured: -18.4 %, -15.7 %, -14.5 % (-18.2 %, -16.3 %, -15.1 % before
+    # the 1/A_f predictor; the trapped-air layer of the tool cell row thins
+    # with the mesh); differences 2.8 % and 1.2 %
     assert flat[0] < flat[1] < flat[2] < 0, flat
     d1, d2 = flat[1] - flat[0], flat[2] - flat[1]
     assert 0 < d2 < d1, (d1, d2)
     # Richardson limit with the observed order (measured -13.5 %, order
-    # 0.76; -14.0 % at first order): far from zero, the end effect
+    # 1.17): far from zero, the end effect
     order = np.log2(d1/d2)
     limit = flat[2] + d2/(2**order - 1)
     assert -0.16 < limit < -0.11, (limit, order)
     # It matches the cap-corrected closed form (pressurised length
     # L - pi h/8, stefanTheory) within 3 % (measured -2.6 %); the finest
-    # mesh is within 5 % (measured -4.4 %)
+    # mesh is within 5 % (measured -3.5 %)
     capLimit = (1 + limit)/(1 - np.pi/80)**3 - 1
     assert abs(capLimit) < 0.03, capLimit
     assert abs(cap[2]) < 0.05, cap
@@ -378,9 +379,9 @@ def test_end_effect_scales_with_h_over_L(tmp_path, foam_env):
                                        "n%d" % LbyH)
         run_app(foam_env, ["squeezeFlowFoam"], case)
         errs[LbyH] = short_run_error(case, L0s, h0s)[1]
-    # Measured -16.3 % and -8.0 % (and -4.7 % at L/h = 40, README): the
-    # fit err = -c h/L through the origin gives c = 1.63 (1.59 from 10 and
-    # 20); each error within 15 % of the fit
+    # Measured -15.7 % and -7.9 % (and -4.7 % at L/h = 40, README): the
+    # fit err = -c h/L through the origin gives c = 1.57; each error within
+    # 15 % of the fit
     c = stefanTheory.fitInverseLength([0.1, 0.05], [errs[10], errs[20]])
     assert 1.3 < c < 2.0, (c, errs)
     for LbyH, e in errs.items():
