@@ -263,3 +263,24 @@ def test_container_coarse_refined(foam_env, tmp_path):
     assert tw == pytest.approx(0.0965, rel=0.05)
     assert tc == pytest.approx(0.1066, rel=0.05)
 
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not (BIN/"refineSheet").exists(),
+                    reason="refineSheet not built")
+def test_container_full_refined(foam_env, tmp_path):
+    """The container's full Allrun (LEVMAX 2, 0.4 s; about 15 CPU min).
+    Regression bands around the run of 15 Dec 2026 (30 events, 1000 ->
+    14692 faces, waist 96.54 ms, ceiling 106.62 ms, thinnest 1.335 mm);
+    the paper: 1000 -> 13656 elements, waist 88 ms, ceiling 100 ms."""
+    case = copyCase("rectangularContainer", tmp_path)
+    sh(foam_env, case, "./Allrun", timeout=7200)
+    events, (tw, tc) = checkRefinedContainer(case, 2)
+    assert events[0]["facesBefore"] == 1000
+    assert events[-1]["facesAfter"] == pytest.approx(14692, rel=0.05)
+    assert 0 < tw < tc
+    assert tw == pytest.approx(0.09654, rel=0.05)
+    assert tc == pytest.approx(0.10662, rel=0.05)
+    out = case/"postProcessing"/"thermoforming"
+    summ = sr_csv(out/"summary.csv")
+    assert summ["hMin"][-1] == pytest.approx(0.001335, rel=0.05)
