@@ -28,8 +28,9 @@ Description
         {
             maxAngle        7;      // [degree], default 7
             maxLevel        2;      // LEVMAX, default 2
-            checkInterval   0.005;  // [s] between checks, default 0
-                                    // (every step)
+            checkInterval   0.01;   // [s] least time between checks,
+                                    // default 0 (membraneFormingFoam
+                                    // checks at its write times)
         }
     \endverbatim
 
