@@ -175,30 +175,10 @@ autoPtr<dictionary> restartStatePtr;
 
         // A sheet refined by refineSheet keeps its reference points as
         // points0 next to its topology
-        IOobject referenceIO
+        const pointField referencePoints
         (
-            "points0",
-            mesh.facesInstance(),
-            polyMesh::meshSubDir,
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
+            sheetRefinement::readReferencePoints(mesh)
         );
-        if (!referenceIO.typeHeaderOk<pointIOField>(true))
-        {
-            referenceIO = IOobject
-            (
-                "points",
-                runTime.constant(),
-                polyMesh::meshSubDir,
-                mesh,
-                IOobject::MUST_READ,
-                IOobject::NO_WRITE,
-                false
-            );
-        }
-        pointIOField referencePoints(referenceIO);
         mesh.movePoints(referencePoints);
         aMesh.movePoints();
 

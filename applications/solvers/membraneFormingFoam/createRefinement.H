@@ -30,27 +30,7 @@ scalar nextRefinementCheck = runTime.value();
 
 if (refinementPtr.valid())
 {
-    IOobject levelIO
-    (
-        "faceLevel",
-        mesh.facesInstance(),
-        faMesh::meshSubDir,
-        mesh,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-    if (levelIO.typeHeaderOk<labelIOList>(true))
-    {
-        faceLevel = labelIOList(levelIO);
-    }
-    if (faceLevel.size() != aMesh.nFaces())
-    {
-        FatalErrorInFunction
-            << "The face levels " << levelIO.objectPath() << " have "
-            << faceLevel.size() << " entries for " << aMesh.nFaces()
-            << " faces" << exit(FatalError);
-    }
+    faceLevel = sheetRefinement::readFaceLevels(mesh, aMesh.nFaces());
     faceNeighbours =
         sheetRefinement::faceNeighbours(aMesh.patch().localFaces());
 

@@ -263,23 +263,10 @@ int main(int argc, char *argv[])
             << " nodes, the faMesh " << nNodes << exit(FatalIOError);
     }
 
-    labelList level(nFaces, 0);
-    {
-        IOobject levelIO
-        (
-            "faceLevel",
-            mesh.facesInstance(),
-            faMesh::meshSubDir,
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        );
-        if (levelIO.typeHeaderOk<labelIOList>(true))
-        {
-            level = labelIOList(levelIO);
-        }
-    }
+    const labelList level
+    (
+        sheetRefinement::readFaceLevels(mesh, nFaces)
+    );
 
     const boolList marked
     (
@@ -387,33 +374,10 @@ int main(int argc, char *argv[])
         }
     }
 
-    pointField refPoints;
-    {
-        IOobject p0IO
-        (
-            "points0",
-            mesh.facesInstance(),
-            polyMesh::meshSubDir,
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        );
-        if (!p0IO.typeHeaderOk<pointIOField>(true))
-        {
-            p0IO = IOobject
-            (
-                "points",
-                runTime.constant(),
-                polyMesh::meshSubDir,
-                mesh,
-                IOobject::MUST_READ,
-                IOobject::NO_WRITE,
-                false
-            );
-        }
-        refPoints = pointIOField(p0IO);
-    }
+    const pointField refPoints
+    (
+        sheetRefinement::readReferencePoints(mesh)
+    );
 
     vectorField dCur(nNodes);
     vectorField dRef(nNodes);

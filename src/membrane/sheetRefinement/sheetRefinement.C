@@ -20,6 +20,10 @@ License
 #include "edgeHashes.H"
 #include "HashTable.H"
 #include "mathematicalConstants.H"
+#include "faMesh.H"
+#include "labelIOList.H"
+#include "pointIOField.H"
+#include "Time.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -350,6 +354,71 @@ Foam::autoPtr<Foam::sheetRefinement> Foam::sheetRefinement::New
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::labelList Foam::sheetRefinement::readFaceLevels
+(
+    const polyMesh& mesh,
+    const label nFaces
+)
+{
+    IOobject levelIO
+    (
+        "faceLevel",
+        mesh.facesInstance(),
+        faMesh::meshSubDir,
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (!levelIO.typeHeaderOk<labelIOList>(true))
+    {
+        return labelList(nFaces, 0);
+    }
+
+    const labelList level = labelIOList(levelIO);
+    if (level.size() != nFaces)
+    {
+        FatalErrorInFunction
+            << "The face levels " << levelIO.objectPath() << " have "
+            << level.size() << " entries for " << nFaces << " faces"
+            << exit(FatalError);
+    }
+    return level;
+}
+
+
+Foam::tmp<Foam::pointField> Foam::sheetRefinement::readReferencePoints
+(
+    const polyMesh& mesh
+)
+{
+    IOobject pointsIO
+    (
+        "points0",
+        mesh.facesInstance(),
+        polyMesh::meshSubDir,
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (!pointsIO.typeHeaderOk<pointIOField>(true))
+    {
+        pointsIO = IOobject
+        (
+            "points",
+            mesh.time().constant(),
+            polyMesh::meshSubDir,
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+    }
+    return tmp<pointField>::New(pointIOField(pointsIO));
+}
+
 
 Foam::labelListList Foam::sheetRefinement::faceNeighbours
 (

@@ -67,6 +67,7 @@ SourceFiles
 #include "pointField.H"
 #include "boolList.H"
 #include "Tuple2.H"
+#include "polyMesh.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -166,6 +167,16 @@ public:
 
         //- The faces sharing an edge with each face
         static labelListList faceNeighbours(const faceList& faces);
+
+        //- The refinement level of every face of the sheet mesh
+        //  (faMesh/faceLevel of its faces instance, written by
+        //  refineSheet; all 0 when absent)
+        static labelList readFaceLevels(const polyMesh& mesh, label nFaces);
+
+        //- The reference points of the sheet mesh: polyMesh/points0 of
+        //  its faces instance (a sheet refined by refineSheet), else the
+        //  points of constant/polyMesh
+        static tmp<pointField> readReferencePoints(const polyMesh& mesh);
 
         //- Unit normals of the faces at the positions x
         static tmp<vectorField> faceNormals
