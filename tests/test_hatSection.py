@@ -12,7 +12,9 @@ volume, fill fraction, max X, press force peak, melt mass and temperatures.
 About 1 min.
 
 Slow tier (--full): the whole coarse chain, hatSection/Allrun (forming,
-mapping, flow, plots) in under 10 min, with bands on the same numbers.
+mapping, flow, plots) in under 10 min, with bands on the same numbers; a
+smoke test of the fine (3D) variant, hatSection/Allrun -fine with a few
+steps of each stage (about 2 min).
 """
 
 import json
@@ -256,3 +258,109 @@ def test_coarse_chain(tmp_path, foam_env):
     assert T_TOOL < r["meltTminEnd_K"] and r["meltTmaxEnd_K"] < T_BLANK
     assert 1e5 < r["peakForce_N"] < 1e8
     assert abs(r["meltMassChange"]) < 1e-3
+
+
+# ---------------------------------------------------------------------------
+# The fine (3D) variant: a few steps of each stage (slow tier)
+# ---------------------------------------------------------------------------
+
+NONFINITE = re.compile(r"\b(nan|-?inf)\b", re.IGNORECASE)
+
+
+def test_fine_flow_mesh_generator():
+    """The fine flow mesh: the coarse cross-section extruded over the
+    950 mm part in 95 cells, 6 across the gap, about 2 mm along; its y
+    ends are vents (no empty patch)."""
+    text = hatGeometry.blockMeshDict(dAlong=2e-3, nAcross=6, depth=0.95,
+                                     nY=95)
+    blocks = re.findall(r"hex \([^)]*\) \((\d+) (\d+) (\d+)\)", text)
+    assert len(blocks) == 5
+    assert all(b[1:] == ("6", "95") for b in blocks)
+    assert sum(int(b[0]) for b in blocks) == 176
+    assert "empty" not in text
+    for name in ("ventLeft", "ventRight", "ventFront", "ventBack"):
+        assert re.search(r"\b%s\s*\{\s*type patch;" % name, text)
+    # the 3D synthetic sheet: 67 x 190 faces of 5 mm, the blank's volume
+    pts, faces, data = hatGeometry.syntheticSheet(width=0.95, dFace=5e-3,
+                                                  nY=190)
+    sheetio.check_sheet(pts, faces, data)
+    assert len(faces) == 190*(len(pts)//191 - 1)
+    assert np.ptp(pts[:, 1]) == pytest.approx(0.95, rel=1e-12)
+
+
+@pytest.mark.slow
+def test_fine_smoke(tmp_path, foam_env):
+    """hatSection/Allrun -fine with a few steps of each stage: the whole
+    335 x 950 mm blank (67 x 190 faces of 5 mm) formed for 0.002 s (250
+    steps), the 3D synthetic sheet mapped onto the 100320-cell flow mesh
+    (mapped volume within 1 % of the sheet's), the squeeze for 2 steps
+    (to 8.002 s); every field finite and bounded, the plots of the 3D
+    case written."""
+    top = tmp_path / "hatSection"
+    shutil.copytree(TUTORIAL, top, ignore=shutil.ignore_patterns(
+        "[1-9]*", "0", "log.*", "postProcessing", "results", "triSurface",
+        "polyMesh"))
+    start = time.perf_counter()
+    run_app(foam_env, ["./Allrun", "-fine", "-formingEnd", "0.002",
+                       "-flowEnd", "8.002"], top, log="log.Allrun",
+            timeout=600)
+    wall = time.perf_counter() - start
+    fine = top / "fine"
+
+    # Forming: the whole blank, no plane strain, finite
+    log = (fine / "forming" / "log.membraneFormingFoam").read_text()
+    props = (fine / "forming" / "constant" / "membraneProperties") \
+        .read_text()
+    assert not re.search(r"^\s*planeStrainDirection", props, re.M)
+    steps = int(re.findall(r"(\d+) steps, sheet volume", log)[-1])
+    assert steps > 200
+    pts, faces, data = sheetio.read_sheet(fine / "forming" / "0.002"
+                                          / "sheet.vtk")
+    assert len(faces) == 67*190
+    assert np.all(np.isfinite(pts))
+    assert np.ptp(pts[:, 0]) == pytest.approx(0.335, rel=1e-3)
+    assert np.ptp(pts[:, 1]) == pytest.approx(0.95, rel=1e-3)
+    for name in ("h", "T"):
+        v = np.asarray(data[name], dtype=float)
+        assert np.all(np.isfinite(v)), name
+    assert np.all(np.abs(np.asarray(data["h"]) - 0.004) < 1e-4)
+    assert np.all((np.asarray(data["T"]) > T_TOOL)
+                  & (np.asarray(data["T"]) <= T_BLANK + 1e-6))
+
+    # Mapping: within 1 % of the sheet volume (the sheet: 335 mm x
+    # 950 mm x h)
+    mlog = (fine / "flow" / "log.mapFormingToFlow").read_text()
+    err = float(re.search(r"relative difference\s+(\S+)", mlog).group(1))
+    assert abs(err) < 0.01
+    sheetV = float(re.search(r"sheet volume\s+(\S+) m3", mlog).group(1))
+    _, _, sdata = hatGeometry.syntheticSheet(width=0.95, dFace=5e-3,
+                                             nY=190)
+    assert sheetV == pytest.approx(0.335*0.95*float(np.mean(sdata["h"])),
+                                   rel=0.01)
+
+    # Flow: the 3D mesh, a few steps, finite and bounded fields
+    blog = (fine / "flow" / "log.blockMesh").read_text()
+    assert int(re.search(r"nCells: (\d+)", blog).group(1)) == 100320
+    flog = (fine / "flow" / "log.squeezeFlowFoam").read_text()
+    assert len(re.findall(r"^Time = ", flog, re.M)) >= 2
+    assert "FOAM FATAL" not in flog
+    tEnd = fine / "flow" / "8.002"
+    for name in ("U", "p", "T", "alpha.melt"):
+        text = (tEnd / name).read_text()
+        assert not NONFINITE.search(text), name
+    alpha = read_internal(tEnd / "alpha.melt")
+    T = read_internal(tEnd / "T")
+    assert len(alpha) == 100320
+    assert alpha.min() > -1e-6 and alpha.max() < 1 + 1e-6
+    assert T.min() > T_TOOL - 1 and T.max() < T_BLANK + 1
+    # the melt of the mapped sheet is still there
+    V = read_internal(tEnd / "V")
+    assert float(np.sum(alpha*V)) == pytest.approx(sheetV, rel=0.02)
+
+    r = json.loads((fine / "results" / "summary.json").read_text())
+    assert r["nY"] == 95 and r["nAcross"] == 6
+    assert r["depth_m"] == pytest.approx(0.95, rel=1e-9)
+    for name in ("X_end.png", "alpha_end.png", "T_throughThickness.png",
+                 "pressForce.png"):
+        assert (fine / "results" / name).stat().st_size > 0
+    assert wall < 600

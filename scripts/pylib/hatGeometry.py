@@ -264,6 +264,35 @@ scale   1;
 
 """
 
+BLOCKMESH_HEADER_3D = """\
+/*--------------------------------*- C++ -*----------------------------------*\\
+  formFlowFoam tutorial hatSection/fine/flow
+\\*---------------------------------------------------------------------------*/
+FoamFile
+{{
+    version     2.0;
+    format      ascii;
+    class       dictionary;
+    location    "system";
+    object      blockMeshDict;
+}}
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+// Written by scripts/pylib/hatGeometry.py (blockMeshDict, nY > 1): the
+// cavity of the hat section between the lower tool and the upper tool at
+// the press displacement d = {d:.6g} m above closure, one block per
+// straight segment of the profile (flange, wall, crown, wall, flange),
+// {nAcross} cells across the gap, cells of about {dAlong:.4g} m along it;
+// extruded {depth:.4g} m along y (the part, from -{half:.4g} to +{half:.4g} m) in
+// {nY} cells.
+// Patches: lowerWall, upperWall (the tools), ventLeft, ventRight (the
+// cavity ends along x), ventFront (y+), ventBack (y-) (the part's ends:
+// the air leaves there too).
+
+scale   1;
+
+"""
+
 
 def blockMeshBlocks(displacement=0.25e-3, dAlong=1e-3, nAcross=8, **kw):
     """Blocks of the cavity: a list of (lower0, lower1, upper1, upper0,
@@ -281,19 +310,29 @@ def blockMeshBlocks(displacement=0.25e-3, dAlong=1e-3, nAcross=8, **kw):
 
 
 def blockMeshDict(displacement=0.25e-3, dAlong=1e-3, nAcross=8,
-                  depth=5e-3, **kw):
+                  depth=5e-3, nY=1, **kw):
     """Text of system/blockMeshDict of the flow cavity at a press
-    displacement [m]: x across the hat, z up, one cell of depth along y
-    (from -depth/2 to +depth/2)."""
+    displacement [m]: x across the hat, z up, extruded along y from
+    -depth/2 to +depth/2.  nY = 1: one cell, empty front and back (a
+    plane-strain slice); nY > 1: nY cells, the y ends are vents
+    (ventFront at y+, ventBack at y-; the fine, 3D variant)."""
+    if nY == 1:
+        header = BLOCKMESH_HEADER.format(
+            d=displacement, nAcross=nAcross, dAlong=dAlong, depth=depth)
+    else:
+        header = BLOCKMESH_HEADER_3D.format(
+            d=displacement, nAcross=nAcross, dAlong=dAlong, depth=depth,
+            half=0.5*depth, nY=nY)
     return blockMeshDictOfProfiles(
         lowerProfile(**kw), upperProfile(displacement, **kw), dAlong,
-        nAcross, depth, BLOCKMESH_HEADER.format(
-            d=displacement, nAcross=nAcross, dAlong=dAlong, depth=depth))
+        nAcross, depth, header, nY)
 
 
-def blockMeshDictOfProfiles(lo, up, dAlong, nAcross, depth, header):
+def blockMeshDictOfProfiles(lo, up, dAlong, nAcross, depth, header, nY=1):
     """blockMeshDict text of the region between two profiles of the same
-    number of vertices (one block between each pair of segments)."""
+    number of vertices (one block between each pair of segments); nY
+    cells along y (nY > 1: the y ends are the patches ventFront and
+    ventBack instead of the empty frontAndBack)."""
     lo = np.asarray(lo, dtype=float)
     up = np.asarray(up, dtype=float)
     nv = len(lo)
@@ -322,7 +361,13 @@ def blockMeshDictOfProfiles(lo, up, dAlong, nAcross, depth, header):
             "    hex (%d %d %d %d %d %d %d %d) (%d %d 1) simpleGrading "
             "(1 1 1)\n" % (V(j, "lF"), V(j + 1, "lF"), V(j + 1, "uF"),
                             V(j, "uF"), V(j, "lB"), V(j + 1, "lB"),
-                            V(j + 1, "uB"), V(j, "uB"), nAlong[j], nAcross))
+                            V(j + 1, "uB"), V(j, "uB"), nAlong[j], nAcross)
+            if nY == 1 else
+            "    hex (%d %d %d %d %d %d %d %d) (%d %d %d) simpleGrading "
+            "(1 1 1)\n" % (V(j, "lF"), V(j + 1, "lF"), V(j + 1, "uF"),
+                            V(j, "uF"), V(j, "lB"), V(j + 1, "lB"),
+                            V(j + 1, "uB"), V(j, "uB"), nAlong[j], nAcross,
+                            nY))
     out.append(");\n\nboundary\n(\n")
 
     def patch(name, ptype, faces):
@@ -342,11 +387,16 @@ def blockMeshDictOfProfiles(lo, up, dAlong, nAcross, depth, header):
         (V(0, "lF"), V(0, "uF"), V(0, "uB"), V(0, "lB"))]))
     out.append(patch("ventRight", "patch", [
         (V(nb, "lF"), V(nb, "lB"), V(nb, "uB"), V(nb, "uF"))]))
-    fb = []
-    for j in range(nb):
-        fb.append((V(j, "lF"), V(j + 1, "lF"), V(j + 1, "uF"), V(j, "uF")))
-        fb.append((V(j, "lB"), V(j, "uB"), V(j + 1, "uB"), V(j + 1, "lB")))
-    out.append(patch("frontAndBack", "empty", fb))
+    front = [(V(j, "lF"), V(j + 1, "lF"), V(j + 1, "uF"), V(j, "uF"))
+             for j in range(nb)]
+    back = [(V(j, "lB"), V(j, "uB"), V(j + 1, "uB"), V(j + 1, "lB"))
+            for j in range(nb)]
+    if nY == 1:
+        out.append(patch("frontAndBack", "empty",
+                         [f for fb in zip(front, back) for f in fb]))
+    else:
+        out.append(patch("ventFront", "patch", front))
+        out.append(patch("ventBack", "patch", back))
     out.append(");\n\n"
                "// ******************************************************"
                "******************* //\n")
@@ -400,7 +450,8 @@ def blankMidSurface(dFace=2.5e-3, displacement=0.25e-3, **kw):
 
 
 def syntheticSheet(width=5e-3, dFace=2.5e-3, Tcore=560.45,
-                   Ttool=423.15, nLayers=11, displacement=0.25e-3, **kw):
+                   Ttool=423.15, nLayers=11, displacement=0.25e-3, nY=1,
+                   **kw):
     """A formed sheet as the forming stage would leave it at 8.0 s, for
     developing the flow case without the forming run: the blank laid on
     the lower tool (mid-surface h/2 above it), h = blankThickness (on
@@ -409,15 +460,19 @@ def syntheticSheet(width=5e-3, dFace=2.5e-3, Tcore=560.45,
     the thickness with cold skins (lower side 8 s and upper side 1 s of
     tool contact: erf profiles, surfaces at 30 % and 60 % of the way from
     the tool to the core temperature), X = 0, A random in the plane of
-    the sheet.  Returns (points, faces, data) for sheetio.write_sheet."""
+    the sheet.  nY faces along y (nY > 1: the 3D sheet of the fine
+    variant, e.g. width 0.95, nY 190).  Returns (points, faces, data) for
+    sheetio.write_sheet."""
     from math import erf
     p = _params(**kw)
     xz = blankMidSurface(dFace, displacement, **kw)
     n = len(xz)
-    y0, y1 = -0.5*width, 0.5*width
-    pts = np.array([(x, y0, z) for x, z in xz] + [(x, y1, z) for x, z in xz])
-    faces = [(i, i + 1, n + i + 1, n + i) for i in range(n - 1)]
+    ys = np.linspace(-0.5*width, 0.5*width, nY + 1)
+    pts = np.array([(x, y, z) for y in ys for x, z in xz])
+    faces = [(j*n + i, j*n + i + 1, (j + 1)*n + i + 1, (j + 1)*n + i)
+             for j in range(nY) for i in range(n - 1)]
     nf = len(faces)
+    nfx = n - 1
     h = p["blankThickness"]
     alpha = 0.35/(1709.0*1200.0)        # card's kappaThickness/(rho Cp)
     zeta = np.linspace(-0.5*h, 0.5*h, nLayers)
@@ -433,7 +488,7 @@ def syntheticSheet(width=5e-3, dFace=2.5e-3, Tcore=560.45,
                     skin(0.5*h - zeta, 1.0, upperS))
     # A: isotropic in the plane of each face (t along, y across)
     A = []
-    for i in range(nf):
+    for i in range(nfx):
         t = np.array([xz[i + 1][0] - xz[i][0], 0.0, xz[i + 1][1] - xz[i][1]])
         t /= np.linalg.norm(t)
         e = np.array([0.0, 1.0, 0.0])
@@ -442,15 +497,15 @@ def syntheticSheet(width=5e-3, dFace=2.5e-3, Tcore=560.45,
     # Thickness of the segment each face lies on
     hSeg = sheetThickness(displacement, **kw)
     lo = lowerProfile(**kw)
-    hf = np.empty(nf)
-    for i in range(nf):
+    hf = np.empty(nfx)
+    for i in range(nfx):
         xm = 0.5*(xz[i][0] + xz[i + 1][0])
         hf[i] = hSeg[min(np.searchsorted(lo[:, 0], xm) - 1, len(hSeg) - 1)]
     data = {
-        "h": hf,
+        "h": np.tile(hf, nY),
         "T": np.full(nf, float(np.mean(Tl))),
         "theta": np.zeros(nf),
-        "A": np.array(A),
+        "A": np.tile(np.array(A), (nY, 1)),
         "Tlayers": np.tile(Tl, (nf, 1)),
     }
     return pts, faces, data
