@@ -77,14 +77,34 @@ public:
         {
             volScalarField& p = const_cast<volScalarField&>(psi());
 
-            // b - M p with every boundary and coupled contribution
-            const scalarField r(residual());
+            // b - M p with every boundary contribution and the coupled
+            // (processor) patches counted once, through the interfaces:
+            // fvMatrix::residual adds their neighbour values a second
+            // time as a boundary source, so that a decomposed run would
+            // not solve the serial equations
+            scalarField boundaryDiag(p.size(), Zero);
+            addBoundaryDiag(boundaryDiag, 0);
+
+            scalarField source(this->source());
+            addBoundarySource(source, false);
+
+            const scalarField r
+            (
+                lduMatrix::residual
+                (
+                    p.primitiveField(),
+                    source - boundaryDiag*p.primitiveField(),
+                    boundaryCoeffs(),
+                    p.boundaryField().scalarInterfaces(),
+                    0
+                )
+            );
 
             // The homogeneous system: the boundary diagonal, no boundary
             // source (the increment of a fixed value is zero); coupled
             // patches carry the increment itself
             scalarField saveDiag(diag());
-            addBoundaryDiag(diag(), 0);
+            diag() += boundaryDiag;
 
             scalarField dp(p.size(), Zero);
 
