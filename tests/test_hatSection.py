@@ -248,15 +248,18 @@ def test_coarse_chain(tmp_path, foam_env):
     assert cpu < 480
     assert wall < 1200
     assert abs(r["mappedVolumeError"]) < 0.01
-    assert 0.95 < r["fillFraction"] <= 1.0
-    # the paper: X <= 0.15; measured 0.150 at the crown's lower surface
-    assert r["maxX"] < 0.2 and r["meanX"] < 0.05
+    # Bands around the fresh-clone run of 15 Dec 2026 (fill 0.9744, max X
+    # 0.149, mean X 0.011, peak force 5.68e6 N); an earlier forming set-up
+    # gave 0.9775, 0.150 and 7.07e6 N, inside them
+    assert 0.96 < r["fillFraction"] < 0.99
+    # the paper: X <= 0.15; measured 0.149 at the crown's lower surface
+    assert 0.08 < r["maxX"] < 0.2 and r["meanX"] < 0.05
     for side in ("Left", "Right"):
         assert 5.0 < r["flowLength%s_mm" % side] < 13.0
     assert r["sheetTlowerSurface_K"][1] < r["sheetTcore_K"][1] - 20
     assert r["meltTsurfaceEnd_K"] < r["meltTcoreEnd_K"] - 20
     assert T_TOOL < r["meltTminEnd_K"] and r["meltTmaxEnd_K"] < T_BLANK
-    assert 1e5 < r["peakForce_N"] < 1e8
+    assert 4.0e6 < r["peakForce_N"] < 8.0e6
     assert abs(r["meltMassChange"]) < 1e-3
 
 
