@@ -138,8 +138,10 @@ int main(int argc, char *argv[])
                 << "  steps = " << nSteps
                 << "  pressure = " << sheet.pressure()
                 << "  max displacement = " << sheet.maxDisplacement()
-                << "  E_kin/E_int = "
-                << sheet.kineticEnergy()/max(sheet.internalEnergy(), VSMALL)
+                // Over the external work, not the strain energy: a melt
+                // (viscous) sheet stores none
+                << "  E_kin/W_ext = "
+                << sheet.kineticEnergy()/max(sheet.externalWork(), VSMALL)
                 << "  ETA = " << elapsed*(1 - done)/max(done, SMALL) << " s"
                 << endl;
         }
