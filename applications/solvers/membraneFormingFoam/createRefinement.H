@@ -28,6 +28,9 @@ labelList faceLevel(aMesh.nFaces(), 0);
 labelListList faceNeighbours;
 scalar nextRefinementCheck = runTime.value();
 
+// Did the run stop at a refinement event (it continues after refineSheet)?
+bool refinementEvent = false;
+
 if (refinementPtr.valid())
 {
     faceLevel = sheetRefinement::readFaceLevels(mesh, aMesh.nFaces());

@@ -187,7 +187,8 @@ int main(int argc, char *argv[])
         }
     }
 
-    if (quasiStatic && overKineticLimit)
+    // Not at a refinement event: the run continues after refineSheet
+    if (quasiStatic && overKineticLimit && !refinementEvent)
     {
         WarningInFunction
             << "Run declared quasiStatic, but it ended with the kinetic"

@@ -48,6 +48,7 @@ if
             << nMarked << " of " << marked.size() << " faces above "
             << refinementPtr().maxAngle()*180/constant::mathematical::pi
             << " degrees to a neighbour: stopping for refineSheet" << endl;
+        refinementEvent = true;
         break;
     }
 }
