@@ -48,23 +48,22 @@ bool Foam::sheetRefinement::isMidNode
 }
 
 
-namespace Foam
-{
-
-//- The corners of face f (the vertices that are not mid-edge nodes) and,
-//  per logical edge (corner k to corner k + 1), its mid-edge node (-1:
-//  none)
-static void faceCorners
+void Foam::sheetRefinement::faceCorners
 (
     const face& f,
     const pointField& X0,
-    const boolList& isMid,
     DynamicList<label>& corners,
     DynamicList<label>& mids
 )
 {
     corners.clear();
     mids.clear();
+
+    boolList isMid(f.size());
+    forAll(f, k)
+    {
+        isMid[k] = isMidNode(f, k, X0);
+    }
 
     // Start at a corner
     label k0 = 0;
@@ -92,6 +91,9 @@ static void faceCorners
     }
 }
 
+
+namespace Foam
+{
 
 //- The faces sharing an edge with each face
 static labelListList edgeNeighbours(const faceList& faces)
@@ -187,12 +189,7 @@ void Foam::sheetRefinement::splitLowestLevel
         }
 
         const face& f = faces[facei];
-        boolList isMid(f.size());
-        forAll(f, k)
-        {
-            isMid[k] = isMidNode(f, k, X0);
-        }
-        faceCorners(f, X0, isMid, corners, mids);
+        faceCorners(f, X0, corners, mids);
 
         const label n = corners.size();
         if (n != 3 && n != 4)
@@ -550,12 +547,7 @@ Foam::label Foam::sheetRefinement::refine
                     continue;
                 }
                 const face& f = curFaces[facei];
-                boolList isMid(f.size());
-                forAll(f, k)
-                {
-                    isMid[k] = isMidNode(f, k, curX0);
-                }
-                faceCorners(f, curX0, isMid, corners, mids);
+                faceCorners(f, curX0, corners, mids);
 
                 label nMid = 0;
                 forAll(corners, k)

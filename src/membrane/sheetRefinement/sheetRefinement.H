@@ -64,6 +64,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "faceList.H"
+#include "DynamicList.H"
 #include "pointField.H"
 #include "boolList.H"
 #include "Tuple2.H"
@@ -111,6 +112,17 @@ private:
             const face& f,
             const label k,
             const pointField& X0
+        );
+
+        //- The corners of face f (the vertices that are not mid-edge
+        //  nodes on the reference points X0) and, per logical edge
+        //  (corner k to corner k + 1), its mid-edge node (-1: none)
+        static void faceCorners
+        (
+            const face& f,
+            const pointField& X0,
+            DynamicList<label>& corners,
+            DynamicList<label>& mids
         );
 
         //- One pass: split the marked faces of the lowest marked level
