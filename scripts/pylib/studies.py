@@ -21,6 +21,8 @@ through materialCurves, the code path the solvers use.
 
 import math
 import pathlib
+import re
+import shutil
 
 import numpy as np
 
@@ -55,6 +57,65 @@ CARD = """crystallisation
     }
 }
 """ % (N_AVRAMI, KMAX, TMAX, WIDTH)
+
+
+# ---------------------------------------------------------------------------
+# Pieces shared by the squeeze-flow tutorial studies (speedAccuracy.py of
+# squeezeFlow/stefanFilm and squeezeFlow/stefanPlanar)
+# ---------------------------------------------------------------------------
+
+#: The time-step limits of a squeezeFlowFoam controlDict that dtFactor
+#: scales (in creeping flow the press limit maxGapFraction often sets the
+#: step, so scaling maxCo alone would change nothing)
+SQUEEZE_STEP_LIMITS = ["maxCo", "maxAlphaCo", "maxGapFraction", "maxDeltaT"]
+
+
+def copyCase(tutorial, runDir):
+    """A tutorial's system and constant, and 0.orig as 0, into runDir."""
+    tutorial, runDir = pathlib.Path(tutorial), pathlib.Path(runDir)
+    for sub in ["system", "constant"]:
+        shutil.copytree(tutorial / sub, runDir / sub)
+    shutil.copytree(tutorial / "0.orig", runDir / "0")
+
+
+def load_dat(path):
+    """A postProcessing .dat file: '# a b c' header, then rows."""
+    with open(path) as f:
+        names = f.readline().lstrip("#").split()
+    data = np.loadtxt(path, ndmin=2)
+    return {name: data[:, i] for i, name in enumerate(names)}
+
+
+def scaleStepLimits(runDir, dtFactor, keys=SQUEEZE_STEP_LIMITS):
+    """Multiply the step limits of runDir/system/controlDict by dtFactor
+    and write only at the end (the studies read postProcessing)."""
+    path = pathlib.Path(runDir) / "system" / "controlDict"
+    text = path.read_text()
+    for key in keys:
+        match = re.search(r"(?m)^%s\s+([^;\s]+);" % key, text)
+        if match is None:
+            raise RuntimeError("study: no %s in %s" % (key, path))
+        value = float(match.group(1)) * dtFactor
+        text = text[:match.start(1)] + "%.12g" % value + text[match.end(1):]
+    text = re.sub(r"(?m)^writeInterval\s+[^;]*;", "writeInterval 1;", text)
+    path.write_text(text)
+
+
+def pressForceAtClosure(runDir):
+    """The pressForce columns of a squeeze run and the index of its last
+    step with the press still moving."""
+    d = load_dat(pathlib.Path(runDir) / "postProcessing" / "pressForce"
+                 / "0" / "pressForce.dat")
+    return d, int(np.nonzero(d["velocity"] > 0)[0][-1])
+
+
+def runSize(runDir, solver):
+    """Cells (log.blockMesh) and time steps (log.<solver>) of a run."""
+    runDir = pathlib.Path(runDir)
+    cells = int(re.search(r"nCells: (\d+)",
+                          (runDir / "log.blockMesh").read_text()).group(1))
+    log = (runDir / ("log." + solver)).read_text()
+    return cells, len(re.findall(r"(?m)^Time = ", log))
 
 
 def ziabicki(T):

@@ -18,21 +18,13 @@ error     relative error of F/W against 8 mu V L^3/h^3 at the end of the
 
 import pathlib
 import re
-import shutil
 
-import numpy as np
+from studies import (copyCase, pressForceAtClosure, runSize,
+                     scaleStepLimits)
 
 MU = 1e4        # [Pa s], constant/materialProperties
 L = 20e-3       # [m], system/blockMeshDict
 TUTORIAL = pathlib.Path(__file__).resolve().parent
-LIMITS = ["maxCo", "maxAlphaCo", "maxGapFraction", "maxDeltaT"]
-
-
-def load_dat(path):
-    with open(path) as f:
-        names = f.readline().lstrip("#").split()
-    data = np.loadtxt(path, ndmin=2)
-    return {name: data[:, i] for i, name in enumerate(names)}
 
 
 class Study:
@@ -46,46 +38,24 @@ class Study:
 
     def prepare(self, runDir, level, dtFactor, massScaling):
         runDir = pathlib.Path(runDir)
-        for sub in ["system", "constant"]:
-            shutil.copytree(TUTORIAL / sub, runDir / sub)
-        shutil.copytree(TUTORIAL / "0.orig", runDir / "0")
+        copyCase(TUTORIAL, runDir)
         n = 8 * 2 ** level
         path = runDir / "system" / "blockMeshDict"
         text = path.read_text()
         text = re.sub(r"(?m)^nX\s+\d+;", "nX      %d;" % (10 * n), text)
         text = re.sub(r"(?m)^nGap\s+\d+;", "nGap    %d;" % n, text)
         path.write_text(text)
-        path = runDir / "system" / "controlDict"
-        text = path.read_text()
-        for key in LIMITS:
-            match = re.search(r"(?m)^%s\s+([^;\s]+);" % key, text)
-            if match is None:
-                raise RuntimeError("stefanFilm study: no %s in %s"
-                                   % (key, path))
-            value = float(match.group(1)) * dtFactor
-            text = (text[:match.start(1)] + "%.12g" % value
-                    + text[match.end(1):])
-        # write only at the end: the study reads postProcessing
-        text = re.sub(r"(?m)^writeInterval\s+[^;]*;", "writeInterval 1;",
-                      text)
-        path.write_text(text)
+        scaleStepLimits(runDir, dtFactor)
 
     def run(self, runDir, timing):
         timing.run(["blockMesh"], runDir)
         timing.run(["squeezeFlowFoam"], runDir)
 
     def measure(self, runDir):
-        runDir = pathlib.Path(runDir)
-        d = load_dat(runDir / "postProcessing" / "pressForce" / "0"
-                     / "pressForce.dat")
-        moving = np.nonzero(d["velocity"] > 0)[0]
-        i = moving[-1]
+        d, i = pressForceAtClosure(runDir)
         exact = 8 * MU * d["velocity"][i] * L ** 3 / d["gap"][i] ** 3
-        log = (runDir / "log.squeezeFlowFoam").read_text()
-        cells = int(re.search(r"nCells: (\d+)",
-                              (runDir / "log.blockMesh").read_text())
-                    .group(1))
+        cells, steps = runSize(runDir, "squeezeFlowFoam")
         return {"cells": cells,
-                "steps": len(re.findall(r"(?m)^Time = ", log)),
+                "steps": steps,
                 "quantity": float(d["force"][i]),
                 "error": float(abs(d["force"][i] / exact - 1))}

@@ -19,28 +19,12 @@ quantity  F/W [N/m] at the end of the closing (h = 1 mm, L/h = 24, the
 
 import pathlib
 import re
-import shutil
 
-import numpy as np
+from studies import (copyCase, pressForceAtClosure, runSize,
+                     scaleStepLimits)
 
 TUTORIAL = pathlib.Path(__file__).resolve().parent
-LIMITS = ["maxCo", "maxAlphaCo", "maxGapFraction", "maxDeltaT"]
 BASE_MESH = {"nMelt": 24, "nAir": 32, "nGap": 4}
-
-
-def load_dat(path):
-    with open(path) as f:
-        names = f.readline().lstrip("#").split()
-    data = np.loadtxt(path, ndmin=2)
-    return {name: data[:, i] for i, name in enumerate(names)}
-
-
-def set_entry(text, key, value, path):
-    text, n = re.subn(r"(?m)^(%s\s+)[^;\s]+;" % key,
-                      lambda m: m.group(1) + value + ";", text)
-    if n != 1:
-        raise RuntimeError("stefanPlanar study: no %s in %s" % (key, path))
-    return text
 
 
 class Study:
@@ -54,27 +38,17 @@ class Study:
 
     def prepare(self, runDir, level, dtFactor, massScaling):
         runDir = pathlib.Path(runDir)
-        for sub in ["system", "constant"]:
-            shutil.copytree(TUTORIAL / sub, runDir / sub)
-        shutil.copytree(TUTORIAL / "0.orig", runDir / "0")
+        copyCase(TUTORIAL, runDir)
         path = runDir / "system" / "blockMeshDict"
         text = path.read_text()
         for key, n in BASE_MESH.items():
-            text = set_entry(text, key, "%d" % (n * 2 ** level), path)
-        path.write_text(text)
-        path = runDir / "system" / "controlDict"
-        text = path.read_text()
-        for key in LIMITS:
-            match = re.search(r"(?m)^%s\s+([^;\s]+);" % key, text)
-            if match is None:
+            text, found = re.subn(r"(?m)^(%s\s+)\d+;" % key,
+                                  r"\g<1>%d;" % (n * 2 ** level), text)
+            if found != 1:
                 raise RuntimeError("stefanPlanar study: no %s in %s"
                                    % (key, path))
-            text = set_entry(text, key,
-                             "%.12g" % (float(match.group(1)) * dtFactor),
-                             path)
-        # write only at the end: the study reads postProcessing
-        text = set_entry(text, "writeInterval", "1", path)
         path.write_text(text)
+        scaleStepLimits(runDir, dtFactor)
 
     def run(self, runDir, timing):
         timing.run(["blockMesh"], runDir)
@@ -82,15 +56,9 @@ class Study:
         timing.run(["squeezeFlowFoam"], runDir)
 
     def measure(self, runDir):
-        runDir = pathlib.Path(runDir)
-        d = load_dat(runDir / "postProcessing" / "pressForce" / "0"
-                     / "pressForce.dat")
-        i = np.nonzero(d["velocity"] > 0)[0][-1]
-        log = (runDir / "log.squeezeFlowFoam").read_text()
-        cells = int(re.search(r"nCells: (\d+)",
-                              (runDir / "log.blockMesh").read_text())
-                    .group(1))
+        d, i = pressForceAtClosure(runDir)
+        cells, steps = runSize(runDir, "squeezeFlowFoam")
         return {"cells": cells,
-                "steps": len(re.findall(r"(?m)^Time = ", log)),
+                "steps": steps,
                 "quantity": float(d["force"][i]),
                 "error": None}
