@@ -237,9 +237,9 @@ def solidVolume(triangles):
 # Flow mesh: the cavity between the tools as a blockMesh
 # ---------------------------------------------------------------------------
 
-BLOCKMESH_HEADER = """\
+BLOCKMESH_BANNER = """\
 /*--------------------------------*- C++ -*----------------------------------*\\
-  formFlowFoam tutorial hatSection/flow
+  formFlowFoam tutorial {case}
 \\*---------------------------------------------------------------------------*/
 FoamFile
 {{
@@ -251,6 +251,9 @@ FoamFile
 }}
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+"""
+
+BLOCKMESH_NOTE_2D = """\
 // Written by scripts/pylib/hatGeometry.py (blockMeshDict): the cavity of
 // the hat section between the lower tool and the upper tool at the press
 // displacement d = {d:.6g} m above closure, one block per straight segment
@@ -264,20 +267,7 @@ scale   1;
 
 """
 
-BLOCKMESH_HEADER_3D = """\
-/*--------------------------------*- C++ -*----------------------------------*\\
-  formFlowFoam tutorial hatSection/fine/flow
-\\*---------------------------------------------------------------------------*/
-FoamFile
-{{
-    version     2.0;
-    format      ascii;
-    class       dictionary;
-    location    "system";
-    object      blockMeshDict;
-}}
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
+BLOCKMESH_NOTE_3D = """\
 // Written by scripts/pylib/hatGeometry.py (blockMeshDict, nY > 1): the
 // cavity of the hat section between the lower tool and the upper tool at
 // the press displacement d = {d:.6g} m above closure, one block per
@@ -317,12 +307,14 @@ def blockMeshDict(displacement=0.25e-3, dAlong=1e-3, nAcross=8,
     plane-strain slice); nY > 1: nY cells, the y ends are vents
     (ventFront at y+, ventBack at y-; the fine, 3D variant)."""
     if nY == 1:
-        header = BLOCKMESH_HEADER.format(
-            d=displacement, nAcross=nAcross, dAlong=dAlong, depth=depth)
+        header = BLOCKMESH_BANNER.format(case="hatSection/flow") \
+            + BLOCKMESH_NOTE_2D.format(
+                d=displacement, nAcross=nAcross, dAlong=dAlong, depth=depth)
     else:
-        header = BLOCKMESH_HEADER_3D.format(
-            d=displacement, nAcross=nAcross, dAlong=dAlong, depth=depth,
-            half=0.5*depth, nY=nY)
+        header = BLOCKMESH_BANNER.format(case="hatSection/fine/flow") \
+            + BLOCKMESH_NOTE_3D.format(
+                d=displacement, nAcross=nAcross, dAlong=dAlong, depth=depth,
+                half=0.5*depth, nY=nY)
     return blockMeshDictOfProfiles(
         lowerProfile(**kw), upperProfile(displacement, **kw), dAlong,
         nAcross, depth, header, nY)
