@@ -11,20 +11,15 @@ with ``--full`` (./Alltest --full).
 import os
 import pathlib
 import subprocess
+import sys
 
 import numpy as np
 import pytest
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
 
-FOAM_HEADER = """FoamFile
-{{
-    version     2.0;
-    format      ascii;
-    class       dictionary;
-    object      {name};
-}}
-"""
+sys.path.insert(0, str(REPO / "scripts" / "pylib"))
+from foamcase import write_foam_dict  # noqa: E402,F401  (for the tests)
 
 CONTROL_DICT = """application     materialCurves;
 startFrom       startTime;
@@ -69,14 +64,6 @@ def foam_env():
             key, _, value = item.partition(b"=")
             env[key.decode()] = value.decode()
     return env
-
-
-def write_foam_dict(path, body, name=None):
-    """Write an OpenFOAM dictionary file with its FoamFile header."""
-    path = pathlib.Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(FOAM_HEADER.format(name=name or path.name) + body)
-    return path
 
 
 def run_app(env, args, cwd, log=None, check=True, timeout=1800):

@@ -120,9 +120,8 @@ def strip_case(tmp_path, name, membrane, z=0.0, end=0.3, write=0.1,
         case / "0" / "h",
         "dimensions [0 1 0 0 0 0 0];\ninternalField uniform %g;\n"
         "boundaryField { ends { type zeroGradient; } "
-        "sides { type zeroGradient; } }\n" % H0, name="h")
-    (case / "0" / "h").write_text((case / "0" / "h").read_text().replace(
-        "class       dictionary", "class       areaScalarField"))
+        "sides { type zeroGradient; } }\n" % H0, name="h",
+        cls="areaScalarField")
     write_foam_dict(
         case / "constant" / "materialProperties",
         "equationOfState { model rhoConst; rhoConstCoeffs { rho %g; } }\n"

@@ -470,19 +470,15 @@ def square_case(tmp_path, name, membrane, law="MooneyRivlin", h0=H0,
                                              "h0 %g;" % (h0 or H0)))
     write_foam_dict(case / "constant" / "faMesh" / "faMeshDefinition",
                     FA_DEFINITION)
-    write_foam_dict(case / "0" / "h", H_FIELD % h0, name="h")
-    (case / "0" / "h").write_text(
-        (case / "0" / "h").read_text().replace(
-            "class       dictionary", "class       areaScalarField"))
+    write_foam_dict(case / "0" / "h", H_FIELD % h0, name="h",
+                    cls="areaScalarField")
     write_foam_dict(
         case / "constant" / "materialProperties",
         "equationOfState { model rhoConst; rhoConstCoeffs { rho %g; } }\n"
         "hyperelastic { model %s; %s }\n%s" % (rho, law, LAWS[law][0], card))
     for fname, text in (fields or {}).items():
-        write_foam_dict(case / "0" / fname, text, name=fname)
-        (case / "0" / fname).write_text(
-            (case / "0" / fname).read_text().replace(
-                "class       dictionary", "class       areaScalarField"))
+        write_foam_dict(case / "0" / fname, text, name=fname,
+                        cls="areaScalarField")
     write_foam_dict(case / "constant" / "membraneProperties",
                     "T 433.15;\n" + membrane)
     for fname, text in (tools or {}).items():

@@ -13,7 +13,7 @@ FOAM_HEADER = """FoamFile
 {{
     version     2.0;
     format      ascii;
-    class       dictionary;
+    class       {cls};
     object      {name};
 }}
 """
@@ -36,11 +36,13 @@ def foam_env():
     return _ENV
 
 
-def write_foam_dict(path, body, name=None):
-    """Write an OpenFOAM dictionary file with its FoamFile header."""
+def write_foam_dict(path, body, name=None, cls="dictionary"):
+    """Write an OpenFOAM dictionary file with its FoamFile header (cls its
+    class, e.g. areaScalarField for a finite-area field)."""
     path = pathlib.Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(FOAM_HEADER.format(name=name or path.name) + body)
+    path.write_text(FOAM_HEADER.format(name=name or path.name, cls=cls)
+                    + body)
     return path
 
 

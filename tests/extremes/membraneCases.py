@@ -112,9 +112,8 @@ def square_case(root, name, membrane, card="", end=0.3, write=0.1, n=6,
     allFields = {"h": ("[0 1 0 0 0 0 0]", H0)}
     allFields.update(fields or {})
     for fname, (dims, value) in allFields.items():
-        path = write_foam_dict(case / "0" / fname, AREA_FIELD % (dims, value))
-        path.write_text(path.read_text().replace(
-            "class       dictionary", "class       areaScalarField"))
+        write_foam_dict(case / "0" / fname, AREA_FIELD % (dims, value),
+                        cls="areaScalarField")
     write_foam_dict(
         case / "constant" / "materialProperties",
         "equationOfState { model rhoConst; rhoConstCoeffs { rho 1200; } }\n"
