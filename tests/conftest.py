@@ -19,8 +19,7 @@ import pytest
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
 
-sys.path.insert(0, str(REPO / "scripts" / "pylib"))
-from foamcase import write_foam_dict  # noqa: E402,F401  (for the tests)
+from formflow.foamcase import write_foam_dict  # noqa: E402,F401  (for the tests)
 
 CONTROL_DICT = """application     materialCurves;
 startFrom       startTime;

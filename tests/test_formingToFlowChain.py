@@ -17,8 +17,7 @@ import pytest
 from conftest import REPO, run_app
 from test_mapFormingToFlow import box_case, mapped_volume
 
-sys.path.insert(0, str(REPO / "scripts" / "pylib"))
-import sheetio  # noqa: E402
+from formflow import sheetio  # noqa: E402
 
 
 def polygon_areas(points, faces):

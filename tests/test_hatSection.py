@@ -1,6 +1,6 @@
 """The GMT hat section (tutorials/hatSection, seed 000 section 3).
 
-Fast: the geometry of scripts/pylib/hatGeometry.py (the committed flow mesh
+Fast: the geometry of python/formflow/hatGeometry.py (the committed flow mesh
 is its output, the cavity area against the blockMesh cell volumes, the tool
 solids' volumes, the 10 mm flow length of the design).
 
@@ -29,9 +29,8 @@ import pytest
 
 from conftest import REPO, run_app
 
-sys.path.insert(0, str(REPO / "scripts" / "pylib"))
-import hatGeometry  # noqa: E402
-import sheetio  # noqa: E402
+from formflow import hatGeometry  # noqa: E402
+from formflow import sheetio  # noqa: E402
 
 TUTORIAL = REPO / "tutorials" / "hatSection"
 PLOT = REPO / "scripts" / "plotHatSection"

@@ -11,10 +11,9 @@ import pytest
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
 SCRIPT = REPO/"scripts"/"makeMouldSTL"
-sys.path.insert(0, str(REPO/"scripts"/"pylib"))
 
-import mouldGeometry as mg  # noqa: E402
-import thermoformingTheory as tt  # noqa: E402
+from formflow import mouldGeometry as mg  # noqa: E402
+from formflow import thermoformingTheory as tt  # noqa: E402
 
 
 def make(tmp_path, *args):

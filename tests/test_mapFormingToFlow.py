@@ -540,8 +540,7 @@ def test_bad_dictionary_entry(flat_case, foam_env, tmp_path):
 # ---------------------------------------------------------------------------
 # The C++ writer, sheetExport and sheetImport
 
-sys.path.insert(0, str(SCRIPTS / "pylib"))
-import sheetio  # noqa: E402
+from formflow import sheetio  # noqa: E402
 
 
 def run_script(env, name, args, cwd, check=True):

@@ -28,8 +28,7 @@ from conftest import REPO, write_foam_dict
 from test_membrane_inflation import (
     read_area_scalar, read_monitor, read_points, last_time, mesh_and_run)
 
-sys.path.insert(0, str(REPO / "scripts" / "pylib"))
-import thermoformingTheory as tt  # noqa: E402
+from formflow import thermoformingTheory as tt  # noqa: E402
 
 TUTORIAL = REPO / "tutorials" / "membraneForming" / "circularInflation"
 

@@ -25,10 +25,9 @@ from scipy.interpolate import CubicSpline
 from scipy.optimize import brentq
 
 from conftest import REPO, run_app, write_foam_dict
-from foamcase import set_entry  # noqa: E402  (scripts/pylib, via conftest)
+from formflow.foamcase import set_entry  # noqa: E402  (python/formflow, via conftest)
 
-sys.path.insert(0, str(REPO / "scripts" / "pylib"))
-from membraneReference import (  # noqa: E402
+from formflow.membraneReference import (  # noqa: E402
     C01, C10, H0, RADIUS, axisymmetric_shot, mr_tension,
     reference_pole_height, reference_pressure_curve)
 
@@ -141,7 +140,7 @@ def last_time(case):
 # ---------------------------------------------------------------------------
 
 # mr_tension, axisymmetric_shot, reference_pole_height and
-# reference_pressure_curve: scripts/pylib/membraneReference.py, shared with
+# reference_pressure_curve: python/formflow/membraneReference.py, shared with
 # the speed-accuracy study and the extremes tests.
 
 

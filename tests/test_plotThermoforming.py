@@ -17,10 +17,9 @@ import pytest
 from scipy.integrate import quad
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO/"scripts"/"pylib"))
 
-import sheetResults as sr  # noqa: E402
-import thermoformingTheory as tt  # noqa: E402
+from formflow import sheetResults as sr  # noqa: E402
+from formflow import thermoformingTheory as tt  # noqa: E402
 
 SCRIPT = REPO/"scripts"/"plotThermoforming"
 

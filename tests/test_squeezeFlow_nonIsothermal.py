@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from conftest import REPO, run_app
-from studies import load_dat  # noqa: E402  (scripts/pylib, via conftest)
+from formflow.studies import load_dat  # noqa: E402  (python/formflow, via conftest)
 
 TUTORIAL = REPO / "tutorials" / "squeezeFlow" / "nonIsothermal"
 

@@ -5,7 +5,7 @@ Axisymmetric Stefan squeeze flow (5 degree wedge) of a Newtonian melt disc
 melt radius grows from R0 = 12 mm as R = R0 sqrt(h0/h).  Lubrication theory
 (shared REFERENCE.md): F = 3 pi mu V R^4/(2 h^3); forceScale 72 turns the
 wedge's force into the disc's.  The free front shortens the pressurised
-radius to R - c h (scripts/pylib/stefanTheory.py, c = pi/8 for the
+radius to R - c h (python/formflow/stefanTheory.py, c = pi/8 for the
 semicircular cap).
 
 Default tier: the tutorial on a coarse mesh (8 cells across the gap, 448
@@ -21,11 +21,10 @@ import numpy as np
 import pytest
 
 from conftest import REPO, run_app, run_tutorial_variant
-from foamcase import set_entry  # noqa: E402  (scripts/pylib, via conftest)
-from studies import load_dat  # noqa: E402
+from formflow.foamcase import set_entry  # noqa: E402  (python/formflow, via conftest)
+from formflow.studies import load_dat  # noqa: E402
 
-sys.path.insert(0, str(REPO / "scripts" / "pylib"))
-import stefanTheory  # noqa: E402
+from formflow import stefanTheory  # noqa: E402
 
 TUTORIAL = REPO / "tutorials" / "squeezeFlow" / "stefanAxisymmetric"
 

@@ -9,7 +9,7 @@ the force on the half-mesh of depth 1 mm into F/W.
 
 The tutorial is copied into tmp_path and run there; numbers are compared
 with bands whose origin is written beside them.  The free front is not
-flat: the end-corrected closed form of scripts/pylib/stefanTheory.py
+flat: the end-corrected closed form of python/formflow/stefanTheory.py
 (pressurised length L - c h) is the reference of the refinement study.
 """
 
@@ -21,11 +21,10 @@ import numpy as np
 import pytest
 
 from conftest import REPO, run_app, run_tutorial_variant
-from foamcase import set_entry  # noqa: E402  (scripts/pylib, via conftest)
-from studies import load_dat  # noqa: E402
+from formflow.foamcase import set_entry  # noqa: E402  (python/formflow, via conftest)
+from formflow.studies import load_dat  # noqa: E402
 
-sys.path.insert(0, str(REPO / "scripts" / "pylib"))
-import stefanTheory  # noqa: E402
+from formflow import stefanTheory  # noqa: E402
 
 TUTORIAL = REPO / "tutorials" / "squeezeFlow" / "stefanPlanar"
 

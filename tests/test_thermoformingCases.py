@@ -16,11 +16,10 @@ import pytest
 REPO = pathlib.Path(__file__).resolve().parents[1]
 TUT = REPO/"tutorials"/"thermoforming"
 BIN = REPO/"platforms"/"linux64GccDPInt32Opt"/"bin"
-sys.path.insert(0, str(REPO/"scripts"/"pylib"))
 
-import mouldGeometry as mg  # noqa: E402
-import sheetResults as sr  # noqa: E402
-import thermoformingTheory as tt  # noqa: E402
+from formflow import mouldGeometry as mg  # noqa: E402
+from formflow import sheetResults as sr  # noqa: E402
+from formflow import thermoformingTheory as tt  # noqa: E402
 
 
 def copyCase(name, tmp_path):

@@ -1,4 +1,4 @@
-"""Checks of scripts/pylib/thermoformingTheory.py, the closed-form
+"""Checks of python/formflow/thermoformingTheory.py, the closed-form
 thickness estimates of the acrylic thermoforming tutorials (issue 6).
 
 Every check compares the module with an independent computation
@@ -15,10 +15,8 @@ import pytest
 from scipy.integrate import quad, solve_ivp
 from scipy.optimize import minimize_scalar
 
-sys.path.insert(
-    0, str(pathlib.Path(__file__).resolve().parents[1]/"scripts"/"pylib"))
 
-import thermoformingTheory as tt  # noqa: E402
+from formflow import thermoformingTheory as tt  # noqa: E402
 
 # Volume conservation is checked to 1e-6 relative (the issue's figure);
 # the quadratures run at epsrel 1e-12, so a failure is a wrong formula.

@@ -10,10 +10,9 @@ import sys
 import numpy as np
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "scripts" / "pylib"))
 
-from foamcase import set_entry, write_foam_dict  # noqa: E402,F401
-from membraneReference import read_monitor as _read_monitor  # noqa: E402
+from formflow.foamcase import set_entry, write_foam_dict  # noqa: E402,F401
+from formflow.membraneReference import read_monitor as _read_monitor  # noqa: E402
 
 TUTORIAL = REPO / "tutorials" / "membraneForming" / "circularInflation"
 H0 = 0.002      # [m]

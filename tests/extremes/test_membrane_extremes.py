@@ -15,7 +15,7 @@ import pytest
 from .membraneCases import (
     H0, assert_clean_end, cell, field_ranges, mesh, note, read_monitor,
     set_entry, solve, square_case, tutorial_case)
-from membraneReference import reference_pole_height, \
+from formflow.membraneReference import reference_pole_height, \
     reference_pressure_curve
 
 pytestmark = pytest.mark.slow

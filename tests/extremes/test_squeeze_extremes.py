@@ -25,7 +25,7 @@ import numpy as np
 import pytest
 
 from conftest import REPO
-import foamcase  # noqa: E402  (scripts/pylib, via conftest)
+from formflow import foamcase  # noqa: E402  (python/formflow, via conftest)
 
 pytestmark = pytest.mark.slow
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Tools of the hat-section forming case (tutorials/hatSection/forming).
 
-Writes, from scripts/pylib/hatGeometry.py:
+Writes, from python/formflow/hatGeometry.py:
 - constant/triSurface/lower.stl: the male hat (fixed), a closed solid
   extruded over the strip width plus the geometry's margin;
 - constant/triSurface/upper.stl: the mitre-offset upper tool, a closed
@@ -21,9 +21,7 @@ import os
 import pathlib
 import sys
 
-sys.path.insert(0, os.path.join(os.environ.get("FORMFLOW_DIR", "../../.."),
-                                "scripts", "pylib"))
-import hatGeometry as g  # noqa: E402
+from formflow import hatGeometry as g  # noqa: E402
 
 
 def pressDisplacement(t, D0, dEnd, vEnd, tPress, tEnd):

@@ -22,10 +22,8 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.environ.get("FORMFLOW_DIR", "../../.."),
-                                "scripts", "pylib"))
-import hatGeometry as g  # noqa: E402
-import sheetio  # noqa: E402
+from formflow import hatGeometry as g  # noqa: E402
+from formflow import sheetio  # noqa: E402
 
 AVRAMI_N = 2.5      # etc/materials/PA6GF47, crystallisation
 

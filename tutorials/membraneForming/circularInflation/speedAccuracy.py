@@ -13,7 +13,7 @@
   smallest element gets k times its mass and the step grows by sqrt(k).
 - error: relative pole-height error at the end of the pressure ramp
   (t = 1 s, p = 7 kPa) against the independent axisymmetric shooting
-  reference of scripts/pylib/membraneReference.py (the one the tests use).
+  reference of python/formflow/membraneReference.py (the one the tests use).
 """
 
 import pathlib
@@ -25,11 +25,10 @@ import sys
 import numpy as np
 
 _HERE = pathlib.Path(__file__).resolve().parent
-sys.path.insert(0, str(_HERE.parents[2] / "scripts" / "pylib"))
 
-from foamcase import foam_env, set_entry  # noqa: E402
-from studies import copyCase  # noqa: E402
-from membraneReference import read_monitor, reference_pole_height  # noqa
+from formflow.foamcase import foam_env, set_entry  # noqa: E402
+from formflow.studies import copyCase  # noqa: E402
+from formflow.membraneReference import read_monitor, reference_pole_height  # noqa
 
 RAMP_END = 1.0          # [s] end of the pressure ramp
 P_END = 7000.0          # [Pa] pressure at the end of the ramp

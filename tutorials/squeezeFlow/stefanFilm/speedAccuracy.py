@@ -1,5 +1,5 @@
 """speedAccuracy study of squeezeFlow/stefanFilm (scripts/speedAccuracy,
-interface in scripts/pylib/studies.py).
+interface in python/formflow/studies.py).
 
 The planar squeeze film of fixed half-length L = 20 mm, closed at
 V = 1 mm/s from h0 = 2 mm to 1 mm, where F/W = 8 mu V L^3/h^3 is exact
@@ -18,8 +18,8 @@ error     relative error of F/W against 8 mu V L^3/h^3 at the end of the
 
 import pathlib
 
-from foamcase import set_entry
-from studies import (copyCase, pressForceAtClosure, runSize,
+from formflow.foamcase import set_entry
+from formflow.studies import (copyCase, pressForceAtClosure, runSize,
                      scaleStepLimits)
 
 MU = 1e4        # [Pa s], constant/materialProperties

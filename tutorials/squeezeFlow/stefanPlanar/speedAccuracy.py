@@ -1,10 +1,10 @@
 """speedAccuracy study of squeezeFlow/stefanPlanar (scripts/speedAccuracy,
-interface in scripts/pylib/studies.py).
+interface in python/formflow/studies.py).
 
 The free-front planar Stefan squeeze (README.md): a melt strip of
 half-length L0 = 12 mm closed at V = 1 mm/s from h0 = 2 mm to 1 mm.  The
 flat-front closed form F/W = 8 mu V L^3/h^3 is off by the O(h/L) end
-effect of the fountain front (scripts/pylib/stefanTheory.py), so the error
+effect of the fountain front (python/formflow/stefanTheory.py), so the error
 of this study is measured against the Richardson extrapolate of the force
 itself; the table also lists the force, from which the flat-front and the
 cap-corrected errors follow.
@@ -19,8 +19,8 @@ quantity  F/W [N/m] at the end of the closing (h = 1 mm, L/h = 24, the
 
 import pathlib
 
-from foamcase import set_entry
-from studies import (copyCase, pressForceAtClosure, runSize,
+from formflow.foamcase import set_entry
+from formflow.studies import (copyCase, pressForceAtClosure, runSize,
                      scaleStepLimits)
 
 TUTORIAL = pathlib.Path(__file__).resolve().parent

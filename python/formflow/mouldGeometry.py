@@ -258,7 +258,7 @@ def containerMould(Lx1=CONTAINER_DEFAULTS["Lx1"],
     """The two-step container mould (CONTAINER_DESCRIPTION)."""
     if not (Lx2 < Lx1 and Ly2 < Ly1 and 0 < z1 < Hc):
         raise ValueError("step 2 must be narrower and deeper than step 1")
-    from thermoformingTheory import containerContactRatio
+    from .thermoformingTheory import containerContactRatio
     ratio = containerContactRatio(Ly1, Ly2, z1, Hc)
     desc = CONTAINER_DESCRIPTION.format(
         Lx1=Lx1, Ly1=Ly1, z1=z1, Lx2=Lx2, Ly2=Ly2, Hc=Hc, margin=margin,

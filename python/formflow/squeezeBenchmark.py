@@ -10,7 +10,7 @@ import pathlib
 import re
 import shutil
 
-from foamcase import REPO, Timing, foam_env, write_foam_dict
+from .foamcase import REPO, Timing, foam_env, write_foam_dict
 
 # ---------------------------------------------------------------------------
 # Common mesh: the stefanFilm channel (half film, symmetry at x = 0, vent at

@@ -254,7 +254,7 @@ FoamFile
 """
 
 BLOCKMESH_NOTE_2D = """\
-// Written by scripts/pylib/hatGeometry.py (blockMeshDict): the cavity of
+// Written by python/formflow/hatGeometry.py (blockMeshDict): the cavity of
 // the hat section between the lower tool and the upper tool at the press
 // displacement d = {d:.6g} m above closure, one block per straight segment
 // of the profile (flange, wall, crown, wall, flange), {nAcross} cells across
@@ -268,7 +268,7 @@ scale   1;
 """
 
 BLOCKMESH_NOTE_3D = """\
-// Written by scripts/pylib/hatGeometry.py (blockMeshDict, nY > 1): the
+// Written by python/formflow/hatGeometry.py (blockMeshDict, nY > 1): the
 // cavity of the hat section between the lower tool and the upper tool at
 // the press displacement d = {d:.6g} m above closure, one block per
 // straight segment of the profile (flange, wall, crown, wall, flange),

@@ -26,7 +26,7 @@ import shutil
 
 import numpy as np
 
-from foamcase import write_foam_dict
+from .foamcase import write_foam_dict
 
 CONTROL_DICT = """application     materialCurves;
 startFrom       startTime;
