@@ -21,8 +21,38 @@ import pathlib
 import numpy as np
 
 SCALARS = ("h", "T", "theta", "X")
+# Where a forming case keeps the sheet of a time (formingSheet::casePath)
+CASE_DIR = pathlib.Path("postProcessing", "sheet")
 TENSORS = ("A", "Emolten")
 KNOWN = SCALARS + TENSORS + ("Tlayers",)
+
+
+def sheet_path(case, time, existing=True):
+    """The sheet file of a forming case's time: postProcessing/sheet/<time>/
+    sheet.vtk, or (existing, and only that one is there) the <time>/sheet.vtk
+    of earlier versions."""
+    case = pathlib.Path(case)
+    new = case / CASE_DIR / str(time) / "sheet.vtk"
+    old = case / str(time) / "sheet.vtk"
+    if existing and not new.is_file() and old.is_file():
+        return old
+    return new
+
+
+def sheet_times(case):
+    """The times (names, ascending by value) of a forming case that have a
+    sheet file, in either place."""
+    case = pathlib.Path(case)
+    names = set()
+    for top in (case / CASE_DIR, case):
+        for d in top.glob("*"):
+            if (d / "sheet.vtk").is_file():
+                try:
+                    float(d.name)
+                except ValueError:
+                    continue
+                names.add(d.name)
+    return sorted(names, key=float)
 
 
 def sym6(t):

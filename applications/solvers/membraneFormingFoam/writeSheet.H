@@ -6,8 +6,9 @@
      \\/     M anipulation  |
 -------------------------------------------------------------------------------
 Description
-    Write the forming result of this time as <case>/<time>/sheet.vtk, the
-    neutral sheet file that mapFormingToFlow reads (src/sheet/README.md):
+    Write the forming result of this time as
+    <case>/postProcessing/sheet/<time>/sheet.vtk (formingSheet::casePath),
+    the neutral sheet file that mapFormingToFlow reads (src/sheet/README.md):
     the membrane's mid-surface (the sheet nodes), thickness h, the
     molten-state strain Emolten and, where
     the case models them, the through-thickness temperature profile
@@ -44,7 +45,10 @@ Description
         result.setField("A", APtr().primitiveField());
     }
 
-    result.write(runTime.timePath()/"sheet.vtk");
+    result.write
+    (
+        formingSheet::casePath(runTime.globalPath(), runTime.timeName())
+    );
 }
 
 // ************************************************************************* //

@@ -27,7 +27,8 @@ Description
         mapFormingToFlow <formingCase> [-sourceTime <time> | -latestTime]
             [-subdivision N] [-sheet <file>] [-writeSheet <file>]
 
-    It reads <formingCase>/<time>/sheet.vtk (default: the latest time of
+    It reads <formingCase>/postProcessing/sheet/<time>/sheet.vtk (or the
+    <time>/sheet.vtk of earlier versions; default: the latest time of
     the forming case that has one) or the -sheet file, and writes into the
     flow case's start time:
     - alpha.melt: the volume fraction of each cell covered by the thick
@@ -136,8 +137,10 @@ static void writeMapped
 }
 
 
-//- The sheet file of a forming case: -sheet, else <case>/<time>/sheet.vtk
-//  for -sourceTime, -latestTime or (default) the latest time that has one
+//- The sheet file of a forming case: -sheet, else the sheet of
+//  -sourceTime, -latestTime or (default) the latest time that has one
+//  (formingSheet::caseTimes: postProcessing/sheet/<time>/sheet.vtk, or the
+//  <time>/sheet.vtk of earlier versions)
 static fileName sheetFile(const argList& args)
 {
     fileName file;
@@ -153,37 +156,24 @@ static fileName sheetFile(const argList& args)
             << exit(FatalError);
     }
     const fileName formingCase(args[1]);
-    const instantList times = TimePaths::findTimes(formingCase);
+    const instantList times = formingSheet::caseTimes(formingCase);
 
     if (times.empty())
     {
         FatalErrorInFunction
-            << "No time directories in the forming case " << formingCase
+            << "No time of the forming case " << formingCase
+            << " has a sheet file ("
+            << formingSheet::casePath(formingCase, "<time>") << ")"
             << exit(FatalError);
     }
 
+    label timei = times.size() - 1;
     if (args.found("sourceTime"))
     {
         const scalar t = args.get<scalar>("sourceTime");
-        const label timei = TimePaths::findClosestTimeIndex(times, t);
-        return formingCase/times[timei].name()/"sheet.vtk";
+        timei = TimePaths::findClosestTimeIndex(times, t);
     }
-    if (args.found("latestTime"))
-    {
-        return formingCase/times.last().name()/"sheet.vtk";
-    }
-    forAllReverse(times, timei)
-    {
-        const fileName f(formingCase/times[timei].name()/"sheet.vtk");
-        if (isFile(f))
-        {
-            return f;
-        }
-    }
-    FatalErrorInFunction
-        << "No time of the forming case " << formingCase
-        << " has a sheet.vtk" << exit(FatalError);
-    return fileName::null;
+    return formingSheet::findInCase(formingCase, times[timei].name());
 }
 
 

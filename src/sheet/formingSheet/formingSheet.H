@@ -47,6 +47,7 @@ SourceFiles
 
 #include "pointField.H"
 #include "faceList.H"
+#include "instantList.H"
 #include "scalarField.H"
 #include "symmTensorField.H"
 #include "fileName.H"
@@ -262,12 +263,37 @@ public:
             scalar volume() const;
 
 
+        // The sheet file of a forming case
+
+            //- Where a forming case keeps the sheet of a time:
+            //  <case>/postProcessing/sheet/<time>/sheet.vtk (outside the time
+            //  directories, so that field readers such as foamToVTK do not
+            //  take it for a field)
+            static fileName casePath
+            (
+                const fileName& caseDir,
+                const word& timeName
+            );
+
+            //- The sheet file of a time as found: casePath, else the
+            //  <case>/<time>/sheet.vtk of earlier versions; null if neither
+            static fileName findInCase
+            (
+                const fileName& caseDir,
+                const word& timeName
+            );
+
+            //- The times of a forming case that have a sheet file, ascending
+            static instantList caseTimes(const fileName& caseDir);
+
+
         // Input/output
 
             //- Read a legacy VTK ASCII POLYDATA sheet file
             void read(const fileName& file);
 
-            //- Write a legacy VTK ASCII POLYDATA sheet file (version 4.2)
+            //- Write a legacy VTK ASCII POLYDATA sheet file (version 4.2),
+            //  making its directory
             void write(const fileName& file) const;
 };
 

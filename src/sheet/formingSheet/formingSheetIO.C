@@ -28,6 +28,8 @@ Description
 #include "OFstream.H"
 #include "HashTable.H"
 #include "DynamicList.H"
+#include "TimePaths.H"
+#include "OSspecific.H"
 
 #include <cstdlib>
 
@@ -619,10 +621,76 @@ void Foam::formingSheet::read(const fileName& file)
 }
 
 
+Foam::fileName Foam::formingSheet::casePath
+(
+    const fileName& caseDir,
+    const word& timeName
+)
+{
+    return caseDir/"postProcessing"/"sheet"/timeName/"sheet.vtk";
+}
+
+
+Foam::fileName Foam::formingSheet::findInCase
+(
+    const fileName& caseDir,
+    const word& timeName
+)
+{
+    const fileName places[] =
+    {
+        casePath(caseDir, timeName),
+        caseDir/timeName/"sheet.vtk"
+    };
+    for (const fileName& f : places)
+    {
+        if (isFile(f))
+        {
+            return f;
+        }
+    }
+    return fileName::null;
+}
+
+
+Foam::instantList Foam::formingSheet::caseTimes(const fileName& caseDir)
+{
+    // Both places: a case of an earlier version keeps its sheets in the
+    // time directories
+    DynamicList<instant> times;
+    for
+    (
+        const instant& t
+      : TimePaths::findTimes(caseDir/"postProcessing"/"sheet")
+    )
+    {
+        if (isFile(casePath(caseDir, t.name())))
+        {
+            times.append(t);
+        }
+    }
+    for (const instant& t : TimePaths::findTimes(caseDir))
+    {
+        if
+        (
+            isFile(caseDir/t.name()/"sheet.vtk")
+         && !isFile(casePath(caseDir, t.name()))
+        )
+        {
+            times.append(t);
+        }
+    }
+    instantList result(std::move(times));
+    Foam::sort(result);
+    return result;
+}
+
+
 void Foam::formingSheet::write(const fileName& file) const
 {
     check();
 
+    mkDir(file.path());
     OFstream os(file);
     if (!os.good())
     {
