@@ -1,12 +1,15 @@
-"""Small helpers shared by the formFlowFoam scripts: the OpenFOAM
-environment of etc/bashrc, OpenFOAM dictionary files, timed runs."""
+"""Small helpers shared by the formFlowFoam scripts and tests: the
+OpenFOAM environment of etc/bashrc, OpenFOAM files (fields, mesh lists and
+dictionaries, all read and edited through foamlib), timed runs."""
 
 import os
 import pathlib
-import re
 import resource
 import subprocess
 import time
+
+import numpy as np
+from foamlib import FoamFieldFile, FoamFile
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 
@@ -47,19 +50,116 @@ def write_foam_dict(path, body, name=None, cls="dictionary"):
     return path
 
 
+def _parsed(value):
+    """value as foamlib data: a string is read as OpenFOAM text ("8",
+    "(0 0 -9.81)", "uniform 300", "latestTime"), anything else is given to
+    foamlib as it is."""
+    if isinstance(value, str):
+        return FoamFile.loads("v %s;" % value)["v"]
+    return value
+
+
+def _find_key(d, key, prefix=()):
+    """Keywords of the first entry 'key' in a (sub-)dictionary, depth
+    first in file order, or None."""
+    for k, v in d.items():
+        if k == key:
+            return prefix + (k,)
+        if isinstance(v, dict):
+            found = _find_key(v, key, prefix + (k,))
+            if found:
+                return found
+    return None
+
+
 def set_entry(path, key, value, nested=False):
-    """Replace the value of the 'key value;' entry of a dictionary file:
-    the one top-level entry of that key, or with nested the first entry of
-    that key at any depth (an indented entry of a sub-dictionary).  A
-    missing (or, top-level, repeated) key raises LookupError."""
+    """Set the value of the 'key value;' entry of a dictionary file (through
+    foamlib: the rest of the file, comments included, is kept): the
+    top-level entry of that key, or with nested the first entry of that key
+    at any depth (an entry of a sub-dictionary, e.g. eta of NewtonianCoeffs).
+    A string value is OpenFOAM text ("(0 0 -9.81)", "latestTime", "8").
+    A missing key raises LookupError."""
     path = pathlib.Path(path)
-    pattern = r"(?m)^(%s%s\s+)[^;]*;" % (r"\s*" if nested else "",
-                                        re.escape(key))
-    text, n = re.subn(pattern, lambda m: m.group(1) + str(value) + ";",
-                      path.read_text(), count=1 if nested else 0)
-    if n != 1:
-        raise LookupError("no single entry %s in %s" % (key, path))
-    path.write_text(text)
+    f = FoamFile(path)
+    if nested:
+        keywords = _find_key(f.as_dict(), key)
+    else:
+        keywords = (key,) if key in f else None
+    if keywords is None:
+        raise LookupError("no entry %s in %s" % (key, path))
+    f[keywords] = _parsed(value)
+
+
+def get_entry(path, key):
+    """The value of an entry of a dictionary file (key a keyword or a
+    tuple of keywords of nested sub-dictionaries), as foamlib gives it."""
+    return FoamFile(path)[key]
+
+
+# ---------------------------------------------------------------------------
+# Fields and mesh lists (ascii or binary, vol or area fields)
+# ---------------------------------------------------------------------------
+
+def read_internal(path, n=None):
+    """The internalField of an OpenFOAM field file (vol or finite-area,
+    ascii or binary) as numpy: (n,) scalars, (n, 3) vectors, (n, 6)
+    symmTensors (xx xy xz yy yz zz), (n, 9) tensors.  A uniform field is
+    repeated n times when n is given, else returned as one value: shape (1,)
+    for a scalar, (1, k) otherwise."""
+    f = FoamFieldFile(path)
+    values = np.asarray(f.internal_field, dtype=float)
+    scalar = "Scalar" in (f.class_ or "") or values.ndim == 0
+    uniform = values.ndim == 0 or (values.ndim == 1 and not scalar)
+    if uniform:
+        values = values.reshape(1, -1)
+        if n is not None:
+            values = np.tile(values, (n, 1))
+        if scalar:
+            values = values[:, 0]
+    return values
+
+
+def read_field(case, time, name, n=None):
+    """The internal field of the field file case/time/name (read_internal)."""
+    return read_internal(pathlib.Path(case) / str(time) / name, n)
+
+
+def read_boundary(case, time, name):
+    """The boundaryField of case/time/name: {patch: {entry: value}}, the
+    values as foamlib gives them (numbers, numpy arrays, strings)."""
+    bf = FoamFieldFile(pathlib.Path(case) / str(time) / name).boundary_field
+    return {patch: dict(bf[patch].as_dict()) for patch in bf}
+
+
+def read_list(path):
+    """The list of a file without entries (polyMesh/points, owner, faces,
+    faMesh/faceLevel, ...): numpy for points and labels, a list of label
+    lists for faces (a binary faceCompactList, which foamlib gives as
+    offsets and connectivity, is split into its faces)."""
+    f = FoamFile(path)
+    data = f[None]
+    if f.class_ == "faceCompactList" and f.format == "binary":
+        offsets, conn = (np.asarray(a, dtype=int) for a in data)
+        return [conn[a:b].tolist()
+                for a, b in zip(offsets[:-1], offsets[1:])]
+    if isinstance(data, np.ndarray):
+        return data
+    try:
+        return np.asarray(data)
+    except ValueError:                           # faces of varying size
+        return [list(map(int, face)) for face in data]
+
+
+def time_dirs(case):
+    """The time directories of a case (names), in time order."""
+    times = []
+    for d in pathlib.Path(case).iterdir():
+        if d.is_dir():
+            try:
+                times.append((float(d.name), d.name))
+            except ValueError:
+                pass
+    return [name for _, name in sorted(times)]
 
 
 class Timing:
@@ -90,4 +190,6 @@ class Timing:
         return code
 
 
-__all__ = ["REPO", "foam_env", "write_foam_dict", "Timing", "resource"]
+__all__ = ["REPO", "foam_env", "write_foam_dict", "set_entry", "get_entry",
+           "read_internal", "read_field", "read_boundary", "read_list",
+           "time_dirs", "Timing", "resource"]
