@@ -39,11 +39,7 @@ def inflated(tmp_path_factory, foam_env):
     shutil.copytree(
         REPO / "tutorials" / "membraneForming" / "circularInflation", case)
     run_app(foam_env, ["./Allrun"], case, log="log.Allrun")
-    times = sorted(
-        (d for d in case.iterdir()
-         if d.is_dir() and re.fullmatch(r"[0-9.eE+-]+", d.name)
-         and (d / "sheet.vtk").is_file()),
-        key=lambda d: float(d.name))
+    times = [sheetio.sheet_path(case, t) for t in sheetio.sheet_times(case)]
     return case, times
 
 
@@ -62,16 +58,30 @@ def test_sheet_written_at_every_write_time(inflated):
     # triangulation used here and the finite-area face areas
     reported = [float(v) for v in re.findall(r"sheet volume (\S+) m3", log)]
     for path, vol in zip(times, reported):
-        assert sheet_volume(path / "sheet.vtk")[0] == pytest.approx(
-            vol, rel=1e-4)
+        assert sheet_volume(path)[0] == pytest.approx(vol, rel=1e-4)
+
+
+def test_sheet_outside_time_directories(inflated, foam_env):
+    """The sheet file lives in postProcessing/sheet/<time>/ (not in the
+    time directories, where foamToVTK took it for a field and warned at
+    every time): foamToVTK converts every forming time without a warning."""
+    case, times = inflated
+    assert all(p.parent.parent == case / "postProcessing" / "sheet"
+               for p in times)
+    assert not list(case.glob("[0-9]*/sheet.vtk"))
+    log = run_app(foam_env, ["foamToVTK"], case, log="log.foamToVTK").stdout
+    # (the old place gave 'Reading ".../sheet.vtk" ... not the keyword
+    # 'FoamFile'' at each time)
+    assert "sheet.vtk" not in log and "FoamFile" not in log, log[-2000:]
+    assert "Boundary  : " in log
 
 
 def test_sheet_volume_conserved(inflated):
     """Incompressible law: the sheet file conserves the material volume
     within 0.5% (issue 4 band) from the first to the last write."""
     _, times = inflated
-    v0, _ = sheet_volume(times[0] / "sheet.vtk")
-    v1, points = sheet_volume(times[-1] / "sheet.vtk")
+    v0, _ = sheet_volume(times[0])
+    v1, points = sheet_volume(times[-1])
     assert abs(v1 / v0 - 1) < 5e-3
     # and the sheet did inflate: the pole rose by more than 10 thicknesses
     assert points[:, 2].max() - points[:, 2].min() > 0.02
@@ -81,7 +91,7 @@ def test_map_inflated_sheet(inflated, tmp_path, foam_env):
     """The inflated bubble mapped onto a box mesh: melt volume within 1%
     of the sheet volume (issue 5 band at the default sampling)."""
     _, times = inflated
-    sheet = times[-1] / "sheet.vtk"
+    sheet = times[-1]
     v_sheet, points = sheet_volume(sheet)
     lo = points.min(axis=0) - 0.005
     hi = points.max(axis=0) + 0.005

@@ -148,10 +148,10 @@ def test_synthetic_sheet_fits_the_cavity():
 @pytest.fixture(scope="module")
 def synthetic_run(tmp_path_factory, foam_env):
     top = tmp_path_factory.mktemp("hatSection")
-    (top / "forming" / "8").mkdir(parents=True)
     pts, faces, data = hatGeometry.syntheticSheet()
-    sheetio.write_sheet(top / "forming" / "8" / "sheet.vtk", pts, faces,
-                        data)
+    sheet = sheetio.sheet_path(top / "forming", 8, existing=False)
+    sheet.parent.mkdir(parents=True)
+    sheetio.write_sheet(sheet, pts, faces, data)
     shutil.copytree(TUTORIAL / "flow", top / "flow")
     start = time.perf_counter()
     run_app(foam_env, ["./Allrun"], top / "flow", log="log.Allrun")
@@ -323,8 +323,8 @@ def test_fine_smoke(tmp_path, foam_env):
     assert not re.search(r"^\s*planeStrainDirection", props, re.M)
     steps = int(re.findall(r"(\d+) steps, sheet volume", log)[-1])
     assert steps > 200
-    pts, faces, data = sheetio.read_sheet(fine / "forming" / "0.002"
-                                          / "sheet.vtk")
+    pts, faces, data = sheetio.read_sheet(
+        sheetio.sheet_path(fine / "forming", "0.002"))
     assert len(faces) == 67*190
     assert np.all(np.isfinite(pts))
     assert np.ptp(pts[:, 0]) == pytest.approx(0.335, rel=1e-3)

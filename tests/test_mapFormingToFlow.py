@@ -295,16 +295,19 @@ def test_flat_sheet_point_test_converges(flat_case, foam_env, tmp_path):
 
 
 def test_flat_sheet_vtk51_and_latest_time(flat_case, foam_env, tmp_path):
-    """The same sheet as legacy VTK 5.1 (OFFSETS/CONNECTIVITY), found by
-    -latestTime; -sheet reads a file directly."""
-    flat_sheet(tmp_path / "forming" / "3" / "sheet.vtk", version="5.1")
+    """The same sheet as legacy VTK 5.1 (OFFSETS/CONNECTIVITY), in the
+    solver's place postProcessing/sheet/3/ beside the 2.5/sheet.vtk of an
+    earlier version's case: -latestTime finds the new place, -sourceTime
+    the old one; -sheet reads a file directly."""
+    sheet = sheetio.sheet_path(tmp_path / "forming", 3, existing=False)
+    sheet.parent.mkdir(parents=True)
+    flat_sheet(sheet, version="5.1")
     proc = run_map(foam_env, flat_case,
                    [str(tmp_path / "forming"), "-latestTime"])
-    assert "forming/3/sheet.vtk" in proc.stdout
+    assert "forming/postProcessing/sheet/3/sheet.vtk" in proc.stdout
     vol, sheet_vol = mapped_volume(proc.stdout)
     assert abs(vol/sheet_vol - 1) < 1e-9
-    proc = run_map(foam_env, flat_case,
-                   ["-sheet", str(tmp_path / "forming" / "3" / "sheet.vtk")])
+    proc = run_map(foam_env, flat_case, ["-sheet", str(sheet)])
     vol, sheet_vol = mapped_volume(proc.stdout)
     assert abs(vol/sheet_vol - 1) < 1e-9
     proc = run_map(foam_env, flat_case,

@@ -18,6 +18,7 @@ import numpy as np
 import pytest
 
 from conftest import REPO
+from formflow import sheetio
 from test_membrane_inflation import (
     CROSS_WLF, H0, read_area_scalar, read_faces, read_labels, read_points,
     mesh_and_run, polygon_area, square_case,
@@ -208,7 +209,7 @@ def test_molten_strain_equibiaxial(tmp_path, foam_env):
     # homogeneous stretch of a flat sheet: rounding only (12 digits)
     assert err < 1e-9
     # the sheet file carries it too
-    assert "Emolten" in (case / "0.1" / "sheet.vtk").read_text()
+    assert "Emolten" in sheetio.sheet_path(case, "0.1").read_text()
 
 
 def test_molten_strain_frozen_at_onset(tmp_path, foam_env):

@@ -320,9 +320,10 @@ def test_hat_forming_tutorial(tmp_path, foam_env):
     r = hat_report(case, foam_env)
     print(r)
     # written times 0 (the initial fields) to 8; the sheet file at each
-    # written time of the run (8/sheet.vtk feeds ../flow)
+    # written time of the run (postProcessing/sheet/8/sheet.vtk feeds
+    # ../flow)
     for t in ["6", "7", "8"]:
-        assert (case / t / "sheet.vtk").exists()
+        assert (case / "postProcessing" / "sheet" / t / "sheet.vtk").exists()
     assert (case / "0" / "h").exists()
     # measured (README): all nodes on the lower tool, 13 % on the upper
     # tool (the walls) at d = 0.25 mm

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Summary of the hat-section forming run (tutorials/hatSection/forming).
 
-Reads <time>/sheet.vtk, postProcessing/membrane/0/membrane.dat and
+Reads postProcessing/sheet/<time>/sheet.vtk, postProcessing/membrane/0/membrane.dat and
 log.membraneFormingFoam and prints: run cost (steps, CPU time), the added
 mass of the mass scaling, the kinetic energy against the external work
 (quasi-static check), the thickness range, the contact state on each tool
@@ -86,7 +86,7 @@ def main():
     out["external work at the end [J]"] = float(W[-1])
 
     points, faces, data = sheetio.read_sheet(
-        pathlib.Path(args.time)/"sheet.vtk")
+        sheetio.sheet_path(".", args.time))
     points = np.asarray(points)
     h = np.asarray(data["h"])
     out["h min, max [mm]"] = (1e3*h.min(), 1e3*h.max())
