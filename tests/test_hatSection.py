@@ -26,26 +26,18 @@ import time
 
 import numpy as np
 import pytest
+from foamlib import FoamFile
 
 from conftest import REPO, run_app
 
 from formflow import hatGeometry  # noqa: E402
 from formflow import sheetio  # noqa: E402
+from formflow.foamcase import read_internal  # noqa: E402
 
 TUTORIAL = REPO / "tutorials" / "hatSection"
 PLOT = REPO / "scripts" / "plotHatSection"
 DEPTH = 5e-3                  # flow mesh: one cell from y = -2.5 to 2.5 mm
 T_TOOL, T_BLANK = 423.15, 560.45
-
-
-def read_internal(path):
-    text = pathlib.Path(path).read_text()
-    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(",
-                  text)
-    n = int(m.group(1))
-    values = np.array(text[m.end():].split(")")[0].split(), dtype=float)
-    assert values.size == n
-    return values
 
 
 def shoelace(poly):
@@ -282,13 +274,17 @@ def test_fine_flow_mesh_generator():
     ends are vents (no empty patch)."""
     text = hatGeometry.blockMeshDict(dAlong=2e-3, nAcross=6, depth=0.95,
                                      nY=95)
-    blocks = re.findall(r"hex \([^)]*\) \((\d+) (\d+) (\d+)\)", text)
+    mesh = FoamFile.loads(text)
+    blocks = [list(mesh["blocks"][i + 2])
+              for i, word in enumerate(mesh["blocks"])
+              if isinstance(word, str) and word == "hex"]
     assert len(blocks) == 5
-    assert all(b[1:] == ("6", "95") for b in blocks)
-    assert sum(int(b[0]) for b in blocks) == 176
+    assert all(b[1:] == [6, 95] for b in blocks)
+    assert sum(b[0] for b in blocks) == 176
     assert "empty" not in text
+    patches = dict(mesh["boundary"])
     for name in ("ventLeft", "ventRight", "ventFront", "ventBack"):
-        assert re.search(r"\b%s\s*\{\s*type patch;" % name, text)
+        assert patches[name]["type"] == "patch", name
     # the 3D synthetic sheet: 67 x 190 faces of 5 mm, the blank's volume
     pts, faces, data = hatGeometry.syntheticSheet(width=0.95, dFace=5e-3,
                                                   nY=190)

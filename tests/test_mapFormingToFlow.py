@@ -18,6 +18,8 @@ import pytest
 
 from conftest import REPO, run_app, write_foam_dict
 
+from formflow.foamcase import read_internal  # noqa: E402
+
 SCRIPTS = REPO / "scripts"
 
 # ---------------------------------------------------------------------------
@@ -158,24 +160,6 @@ def full33(v):
 
 # ---------------------------------------------------------------------------
 # OpenFOAM field files
-
-def read_internal(path, ncells):
-    """The internal field of an ASCII OpenFOAM field file as numpy."""
-    text = pathlib.Path(path).read_text()
-    m = re.search(r"internalField\s+uniform\s+([^;]+);", text)
-    if m:
-        v = np.array(m.group(1).strip("() ").split(), float)
-        return np.tile(v, (ncells, 1)).squeeze()
-    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(",
-                  text)
-    assert m, "no internalField in %s" % path
-    n = int(m.group(2))
-    body = text[m.end():]
-    end = body.index(";")
-    nums = np.array(body[:end].replace("(", " ").replace(")", " ").split(),
-                    float)
-    return nums.reshape(n, -1).squeeze()
-
 
 def run_map(env, case, args, check=True):
     return run_app(env, ["mapFormingToFlow", *args], case, check=check)

@@ -12,13 +12,14 @@
   the onset of crystallisation (X > solidOnsetX).
 """
 
-import re
-
 import numpy as np
 import pytest
 
 from conftest import REPO
+from foamlib import FoamFile
+
 from formflow import sheetio
+from formflow.foamcase import entry_text, read_internal
 from test_membrane_inflation import (
     CROSS_WLF, H0, read_area_scalar, read_faces, read_labels, read_points,
     mesh_and_run, polygon_area, square_case,
@@ -29,21 +30,14 @@ CARD = REPO / "etc" / "materials" / "PA6GF47"
 
 def card_block(name):
     """The text of the top-level block 'name { ... }' of the PA6GF47 card
-    (comments removed)."""
-    text = re.sub(r"//[^\n]*", "", CARD.read_text())
-    start = re.search(r"(?m)^%s\s*\{" % name, text).start()
-    depth = 0
-    for i in range(text.index("{", start), len(text)):
-        depth += {"{": 1, "}": -1}.get(text[i], 0)
-        if depth == 0:
-            return text[start:i + 1]
-    raise ValueError(name)
+    (through foamlib)."""
+    return entry_text(CARD, name)
 
 
 def tait_coeffs():
-    block = card_block("equationOfState")
-    return {k: float(v) for k, v in
-            re.findall(r"\b(\w+)\s+([-+0-9.eE]+)\s*;", block)}
+    coeffs = FoamFile(CARD)["equationOfState"]["TaitCoeffs"].as_dict()
+    return {k: float(v) for k, v in coeffs.items()
+            if isinstance(v, (int, float))}
 
 
 def tait_v(p, T, c):
@@ -60,17 +54,6 @@ def tait_v(p, T, c):
         B = c["b3s"] * np.exp(-c["b4s"] * dT)
         vt = c["b7"] * np.exp(c["b8"] * dT - c["b9"] * p)
     return v0 * (1 - c["C"] * np.log(1 + p / B)) + vt
-
-
-def read_area_symm(path, n):
-    """The internalField of an areaSymmTensorField (xx xy xz yy yz zz)."""
-    text = path.read_text()
-    body = text[text.index("internalField"):]
-    m = re.match(r"internalField\s+uniform\s+\(([^()]+)\)", body)
-    if m:
-        return np.tile([float(v) for v in m.group(1).split()], (n, 1))
-    vals = re.findall(r"\(([^()]+)\)", body)[:n]
-    return np.array([[float(v) for v in e.split()] for e in vals])
 
 
 def equibiaxial_E(lam):
@@ -203,7 +186,7 @@ def test_molten_strain_equibiaxial(tmp_path, foam_env):
         end=0.1, write=0.1)
     log = mesh_and_run(foam_env, case)
     assert "Selecting hyperelastic model MooneyRivlin" in log
-    E = read_area_symm(case / "0.1" / "Emolten", 36)
+    E = read_internal(case / "0.1" / "Emolten", 36)
     err = np.max(np.abs(E - equibiaxial_E(lam)))
     print("Emolten", E.mean(axis=0), equibiaxial_E(lam), "error", err)
     # homogeneous stretch of a flat sheet: rounding only (12 digits)
@@ -225,7 +208,7 @@ def test_molten_strain_frozen_at_onset(tmp_path, foam_env):
     log = mesh_and_run(foam_env, case)
     assert "model blend" in log
     tOn = (-np.log(1 - 0.01))**(1 / n) / Kmax
-    E = read_area_symm(case / "0.2" / "Emolten", 36)
+    E = read_internal(case / "0.2" / "Emolten", 36)
     Eref = equibiaxial_E(np.exp(tOn))
     err = np.max(np.abs(E - Eref)) / Eref[0]
     print("t_on", tOn, "Emolten", E.mean(axis=0), Eref, "rel error", err)
@@ -284,7 +267,7 @@ def test_blend_solid_state_plane_stress(tmp_path, foam_env):
     X = read_area_scalar(case / t / "X", 36)
     s1 = read_area_scalar(case / t / "sigma1", 36)
     s2 = read_area_scalar(case / t / "sigma2", 36)
-    E = read_area_symm(case / t / "Emolten", 36)
+    E = read_internal(case / t / "Emolten", 36)
     e = 0.5 * (lam**2 - l0**2)
     sigma = lam**2 * SVK["E"] * e / (1 - SVK["nu"])
     err = max(np.max(np.abs(s1 / sigma - 1)), np.max(np.abs(s2 / sigma - 1)))
@@ -368,8 +351,8 @@ def test_restart_blend_eos_exact(tmp_path, foam_env):
         a = read_area_scalar(full / "0.06" / f, n)
         b = read_area_scalar(part / "0.06" / f, n)
         diffs[f] = np.max(np.abs(a - b)) / np.max(np.abs(a))
-    a = read_area_symm(full / "0.06" / "Emolten", n)
-    b = read_area_symm(part / "0.06" / "Emolten", n)
+    a = read_internal(full / "0.06" / "Emolten", n)
+    b = read_internal(part / "0.06" / "Emolten", n)
     diffs["Emolten"] = np.max(np.abs(a - b)) / np.max(np.abs(a))
     h = read_area_scalar(full / "0.06" / "h", n)
     print("restart differences", diffs, "h/h0", h.min() / H0, h.max() / H0)

@@ -21,11 +21,21 @@ import sys
 
 import numpy as np
 import pytest
+from foamlib import FoamFile
 from scipy.interpolate import CubicSpline
 from scipy.optimize import brentq
 
 from conftest import REPO, run_app, write_foam_dict
-from formflow.foamcase import set_entry  # noqa: E402  (python/formflow, via conftest)
+from formflow.foamcase import get_entry, set_entry  # noqa: E402  (python/formflow, via conftest)
+from formflow.studies import load_dat  # noqa: E402
+# Mesh lists and area fields through foamlib (foamcase): read_points(path)
+# (n, 3), read_faces(path) label lists, read_labels(path) labels,
+# read_area_scalar(path, n) the internal field (a uniform one repeated n
+# times)
+from formflow.foamcase import read_internal  # noqa: E402
+from formflow.foamcase import (  # noqa: E402
+    read_internal as read_area_scalar, read_list as read_faces,
+    read_list as read_labels, read_list as read_points)
 
 from formflow.membraneReference import (  # noqa: E402
     C01, C10, H0, RADIUS, axisymmetric_shot, mr_tension,
@@ -60,50 +70,8 @@ def mesh_and_run(env, case, expect_fail=False):
 
 
 def read_monitor(case):
-    path = case / "postProcessing" / "membrane" / "0" / "membrane.dat"
-    lines = path.read_text().splitlines()
-    names = lines[1].lstrip("#").split()
-    data = np.loadtxt(path, comments="#", ndmin=2)
-    return {n: data[:, i] for i, n in enumerate(names)}
-
-
-def _foam_list(path):
-    """The first top-level list of an OpenFOAM ascii file, as a list of
-    strings (one per entry)."""
-    text = pathlib.Path(path).read_text()
-    text = text[text.index("}") + 1:]          # skip the FoamFile header
-    m = re.search(r"(?m)^(\d+)\s*\(", text)
-    n = int(m.group(1))
-    body = text[m.end():]
-    entries = re.findall(r"\d*\([^()]*\)|[^\s()]+", body)
-    return entries[:n]
-
-
-def read_points(path):
-    return np.array([[float(v) for v in e.strip("()").split()]
-                     for e in _foam_list(path)])
-
-
-def read_faces(path):
-    return [[int(v) for v in e[e.index("(") + 1:-1].split()]
-            for e in _foam_list(path)]
-
-
-def read_labels(path):
-    return np.array([int(e) for e in _foam_list(path)])
-
-
-def read_area_scalar(path, n):
-    text = pathlib.Path(path).read_text()
-    m = re.search(r"internalField\s+uniform\s+([^;]+);", text)
-    if m:
-        return np.full(n, float(m.group(1)))
-    body = text[text.index("internalField"):]
-    m = re.search(r"(\d+)\s*\(", body)
-    count = int(m.group(1))
-    vals = body[m.end():].split(")")[0].split()
-    assert len(vals) == count
-    return np.array([float(v) for v in vals])
+    return load_dat(case / "postProcessing" / "membrane" / "0"
+                    / "membrane.dat")
 
 
 def polygon_area(p):
@@ -184,8 +152,7 @@ def test_gravity_sag(tmp_path, foam_env):
     g = 300.0
     case = copy_tutorial(tmp_path)
     props = case / "constant" / "membraneProperties"
-    text = re.sub(r"pressure\s+table\s*\([^;]*\);", "", props.read_text())
-    props.write_text(text)
+    del FoamFile(props)["pressure"]
     set_entry(props, "gravity", "(0 0 %g)" % -g)
     set_entry(case / "system" / "controlDict", "endTime", 0.6)
     log = mesh_and_run(foam_env, case)
@@ -265,10 +232,7 @@ def test_energy_balance_dynamic(tmp_path, foam_env):
     props = case / "constant" / "membraneProperties"
     set_entry(props, "damping", 0)
     set_entry(props, "quasiStatic", "false")
-    text = props.read_text()
-    text = re.sub(r"pressure\s+table\s*\([^;]*\);",
-                  "pressure constant 3000;", text)
-    props.write_text(text)
+    set_entry(props, "pressure", "constant 3000")
     set_entry(case / "system" / "controlDict", "endTime", 0.05)
     set_entry(case / "system" / "controlDict", "writeInterval", 0.05)
     mesh_and_run(foam_env, case)
@@ -293,10 +257,7 @@ def test_quasi_static_warning(tmp_path, foam_env, inflation):
     case = copy_tutorial(tmp_path)
     props = case / "constant" / "membraneProperties"
     set_entry(props, "damping", 0)
-    text = props.read_text()
-    text = re.sub(r"pressure\s+table\s*\([^;]*\);",
-                  "pressure constant 3000;", text)
-    props.write_text(text)
+    set_entry(props, "pressure", "constant 3000")
     set_entry(case / "system" / "controlDict", "endTime", 0.05)
     set_entry(case / "system" / "controlDict", "writeInterval", 0.05)
     dynamic = mesh_and_run(foam_env, case)
@@ -321,14 +282,14 @@ def test_volume_control_past_maximum(tmp_path, foam_env):
     passes a maximum and falls, and follows the reference p(H) curve."""
     case = copy_tutorial(tmp_path)
     props = case / "constant" / "membraneProperties"
-    text = re.sub(r"pressure\s+table\s*\([^;]*\);",
-                  "volume table ((0 0) (2 0.004) (2.2 0.004));",
-                  props.read_text())
-    props.write_text(text)
+    del FoamFile(props)["pressure"]
+    set_entry(props, "volume", "table ((0 0) (2 0.004) (2.2 0.004))",
+              add=True)
     card = case / "constant" / "materialProperties"
-    card.write_text(card.read_text()
-                    .replace("C10         1e5;", "C10         1.2e5;")
-                    .replace("C01         2e4;", "C01         0;"))
+    assert get_entry(card, "C10", nested=True) == 1e5
+    assert get_entry(card, "C01", nested=True) == 2e4
+    set_entry(card, "C10", "1.2e5", nested=True)
+    set_entry(card, "C01", "0", nested=True)
     set_entry(case / "system" / "controlDict", "endTime", 2.2)
     log = mesh_and_run(foam_env, case)
     assert "Volume control" in log
@@ -530,10 +491,7 @@ def test_fibre_orientation_affine(tmp_path, foam_env):
     assert "Selecting fibreOrientation model Jeffery" in log
     assert "Selecting orientation closure quadratic" in log
     t = last_time(case)
-    text = (case / t / "A").read_text()
-    body = text[text.index("internalField"):]
-    vals = re.findall(r"\(([^()]+)\)", body)[:36]
-    A = np.array([[float(v) for v in e.split()] for e in vals])
+    A = read_internal(case / t / "A", 36)         # xx xy xz yy yz zz
     p = np.array([lam, 0, lam**-2]) / np.sqrt(2)
     p /= np.linalg.norm(p)
     Aref = np.array([p[0]**2, 0, p[0] * p[2], 0, 0, p[2]**2])

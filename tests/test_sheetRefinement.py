@@ -16,6 +16,9 @@ import subprocess
 import numpy as np
 import pytest
 
+from formflow.foamcase import read_list  # noqa: E402
+from formflow.studies import load_dat  # noqa: E402
+
 REPO = pathlib.Path(__file__).resolve().parents[1]
 CASE = REPO/"tutorials"/"thermoforming"/"rectangularContainer"
 BIN = REPO/"platforms"/"linux64GccDPInt32Opt"/"bin"
@@ -73,27 +76,11 @@ def setEntry(env, case, entry, value, file="constant/membraneProperties"):
     sh(env, case, "foamDictionary", file, "-entry", entry, "-set", value)
 
 
-def readPoints(path):
-    text = pathlib.Path(path).read_text()
-    body = text[text.index("\n(", text.index("FoamFile")):]
-    return np.array([[float(v) for v in m.groups()] for m in re.finditer(
-        r"\(\s*([-+\d.eE]+)\s+([-+\d.eE]+)\s+([-+\d.eE]+)\s*\)", body)])
-
-
-def readFaces(path):
-    text = pathlib.Path(path).read_text()
-    return [[int(v) for v in m.group(2).split()]
-            for m in re.finditer(r"(\d+)\(([\d ]+)\)", text.split(
-                "// * *", 1)[1])]
-
-
 def readEvents(case):
-    rows = [ln.split() for ln in (case/"postProcessing"/"refinement"/
-            "faces.dat").read_text().splitlines()
-            if ln.strip() and not ln.startswith("#")]
-    keys = ("time", "facesBefore", "marked", "split", "facesAfter",
-            "nodesAfter", "V0Before", "V0After", "VBefore", "VAfter")
-    return [dict(zip(keys, map(float, r))) for r in rows]
+    """postProcessing/refinement/faces.dat of refineSheet, one dict per
+    event (studies.load_dat)."""
+    d = load_dat(case/"postProcessing"/"refinement"/"faces.dat")
+    return [dict(zip(d, row)) for row in zip(*d.values())]
 
 
 @pytest.fixture
@@ -140,7 +127,7 @@ def latestTime(case):
 def test_fold_refinement(foam_env, roofCase):
     case = roofCase
     t1 = latestTime(case)
-    top0 = readPoints(case/"constant"/"polyMesh"/"points")
+    top0 = read_list(case/"constant"/"polyMesh"/"points")
     d = top0[:, 2] - roofZ(top0[:, 0])
     assert np.minimum(abs(d), abs(d + 0.003)).max() < 1e-12
     assert (abs(d) < 1e-12).sum() == (2*NX + 1)*(NY + 1)
@@ -163,15 +150,13 @@ def test_fold_refinement(foam_env, roofCase):
     # The refined mid-surface: every node on the roof; the neighbours of
     # the split faces are pentagons (one mid-edge node), the rest quads
     mesh = t1/"polyMesh"
-    pts = readPoints(mesh/"points")
+    pts = read_list(mesh/"points")
     nNodes = int(ev["nodesAfter"])
     top = pts[:nNodes]
     # (points written with writePrecision 10: 1e-11 m on 0.1 m)
     assert np.abs(top[:, 2] - roofZ(top[:, 0])).max() < 1e-10
-    faces = readFaces(mesh/"faces")
-    boundary = (mesh/"boundary").read_text()
-    start = int(re.search(r"sheet\s*\{[^}]*startFace\s+(\d+)",
-                          boundary).group(1))
+    faces = read_list(mesh/"faces")
+    start = int(read_list(mesh/"boundary")["sheet"]["startFace"])
     sheet = faces[start:start + int(ev["facesAfter"])]
     sizes = np.bincount([len(f) for f in sheet])
     assert sizes[5] == 2*NY and sizes[4] == len(sheet) - 2*NY
@@ -194,7 +179,7 @@ def test_fold_refinement(foam_env, roofCase):
     assert ev2["facesAfter"] == ev["facesAfter"] + 3*4*NY
     assert ev2["V0After"] == pytest.approx(ev["V0Before"], rel=1e-12)
     t2 = latestTime(case)
-    top = readPoints(t2/"polyMesh"/"points")[:int(ev2["nodesAfter"])]
+    top = read_list(t2/"polyMesh"/"points")[:int(ev2["nodesAfter"])]
     assert np.abs(top[:, 2] - roofZ(top[:, 0])).max() < 1e-10
     out = runTo(foam_env, case, 3e-5)
     assert "Membrane elements: %d faces" % ev2["facesAfter"] in out

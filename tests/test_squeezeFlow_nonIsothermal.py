@@ -12,22 +12,12 @@ import numpy as np
 import pytest
 
 from conftest import REPO, run_app
+from formflow.foamcase import read_internal, set_entry  # noqa: E402
 from formflow.studies import load_dat  # noqa: E402  (python/formflow, via conftest)
 
 TUTORIAL = REPO / "tutorials" / "squeezeFlow" / "nonIsothermal"
 
 N_MELT, N_AIR, N_GAP = 96, 128, 16     # blockMeshDict
-
-
-def read_internal(path):
-    """The nonuniform internalField of an ascii volScalarField."""
-    text = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(",
-                  text)
-    n = int(m.group(1))
-    values = np.array(text[m.end():].split(")")[0].split(), dtype=float)
-    assert values.size == n
-    return values
 
 
 def run_case(tmp_path, foam_env, name, thermal):
@@ -36,13 +26,8 @@ def run_case(tmp_path, foam_env, name, thermal):
     shutil.copytree(case / "0.orig", case / "0")
     if not thermal:
         props = case / "constant" / "squeezeFlowProperties"
-        text = props.read_text()
-        text = re.sub(r"(?m)^thermal\s+on;", "thermal off;", text)
-        text = re.sub(r"(?m)^crystallisation\s+on;", "crystallisation off;",
-                      text)
-        text = re.sub(r"(?m)^fibreOrientation\s+on;",
-                      "fibreOrientation off;", text)
-        props.write_text(text)
+        for key in ("thermal", "crystallisation", "fibreOrientation"):
+            set_entry(props, key, "off")
     run_app(foam_env, ["blockMesh"], case)
     run_app(foam_env, ["setFields"], case)
     proc = run_app(foam_env, ["squeezeFlowFoam"], case)

@@ -21,7 +21,7 @@ import numpy as np
 import pytest
 
 from conftest import REPO, run_app, run_tutorial_variant
-from formflow.foamcase import set_entry  # noqa: E402  (python/formflow, via conftest)
+from formflow.foamcase import read_field, set_entry  # noqa: E402  (python/formflow, via conftest)
 from formflow.studies import load_dat  # noqa: E402
 
 from formflow import stefanTheory  # noqa: E402
@@ -159,11 +159,7 @@ def test_force_against_lubrication_theory(default_run):
 def read_alpha_rows(case, time, nMelt=96, nAir=128, nGap=16):
     """alpha.melt of the default mesh as (nGap, nMelt + nAir) rows, and
     the cell centres and widths along x [mm]."""
-    text = (case / time / "alpha.melt").read_text()
-    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(",
-                  text)
-    n = int(m.group(1))
-    a = np.array(text[m.end():text.index(")", m.end())].split(), float)[:n]
+    a = read_field(case, time, "alpha.melt")
     rows = np.hstack([a[:nMelt*nGap].reshape(nGap, nMelt),
                       a[nMelt*nGap:].reshape(nGap, nAir)])
     dx = np.hstack([np.full(nMelt, 12.0/nMelt), np.full(nAir, 16.0/nAir)])
@@ -211,11 +207,7 @@ def test_pressurised_length(default_run):
     """The mid-plane pressure falls to ambient where the fountain cap
     begins, at the cap model's contact line L - pi h/8 = L - 0.39 h."""
     case, log = default_run
-    text = (case / "1" / "p").read_text()
-    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(",
-                  text)
-    n = int(m.group(1))
-    p = np.array(text[m.end():text.index(")", m.end())].split(), float)[:n]
+    p = read_field(case, "1", "p")
     nMelt, nAir, nGap = 96, 128, 16
     P = np.hstack([p[:nMelt*nGap].reshape(nGap, nMelt),
                    p[nMelt*nGap:].reshape(nGap, nAir)]) - 1e5

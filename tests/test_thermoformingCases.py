@@ -5,7 +5,6 @@ and refinement (see the tutorials' README.md)."""
 
 import math
 import pathlib
-import re
 import shutil
 import subprocess
 import sys
@@ -21,6 +20,8 @@ from formflow import mouldGeometry as mg  # noqa: E402
 from formflow import sheetResults as sr  # noqa: E402
 from formflow import thermoformingTheory as tt  # noqa: E402
 
+from formflow.foamcase import get_entry, read_list, set_entry  # noqa: E402
+from formflow.studies import load_dat  # noqa: E402
 
 def copyCase(name, tmp_path):
     dst = tmp_path/name
@@ -91,10 +92,9 @@ def test_bubble_coarse(foam_env, tmp_path):
     free-bubble estimates at its own eta, the sheet volume is kept."""
     case = copyCase("bubbleInflation", tmp_path)
     bmd = case/"system"/"blockMeshDict"
-    text = bmd.read_text()
-    text = re.sub(r"\nn( +)12;", r"\nn\g<1>6;", text)
-    text = re.sub(r"\nnr( +)10;", r"\nnr\g<1>5;", text)
-    bmd.write_text(text)
+    for key, old, new in (("n", 12, 6), ("nr", 10, 5)):
+        assert get_entry(bmd, key) == old, key
+        set_entry(bmd, key, new)
     sh(foam_env, case, "./Allrun", "-pressure", "20000", timeout=1800)
     summ = sr_csv(case/"postProcessing"/"thermoforming"/"summary.csv")
     h0, hp, eta = 0.00276, summ["hPole"][-1], summ["eta"][-1]
@@ -132,8 +132,9 @@ def test_cup_coarse(foam_env, tmp_path):
     volume is kept."""
     case = copyCase("cupForming", tmp_path)
     bmd = case/"system"/"blockMeshDict"
-    text = re.sub(r"\n(n[xy] +)66;", r"\n\g<1>22;", bmd.read_text())
-    bmd.write_text(text)
+    for key in ("nx", "ny"):
+        assert get_entry(bmd, key) == 66, key
+        set_entry(bmd, key, 22)
     sh(foam_env, case, "./Allrun", "-grade", "opaque", timeout=1800)
     out = case/"postProcessing"/"thermoforming"
     cup = tt.WilliamsCup(0.030, 0.040)
@@ -197,12 +198,8 @@ def test_container_coarse_no_refinement(foam_env, tmp_path):
 def readRefinementEvents(case):
     """postProcessing/refinement/faces.dat of refineSheet, one dict per
     event"""
-    keys = ("time", "facesBefore", "marked", "split", "facesAfter",
-            "nodesAfter", "V0Before", "V0After", "VBefore", "VAfter")
-    rows = [ln.split() for ln in (case/"postProcessing"/"refinement"/
-            "faces.dat").read_text().splitlines()
-            if ln.strip() and not ln.startswith("#")]
-    return [dict(zip(keys, map(float, r))) for r in rows]
+    d = load_dat(case/"postProcessing"/"refinement"/"faces.dat")
+    return [dict(zip(d, row)) for row in zip(*d.values())]
 
 
 def checkRefinedContainer(case, maxLevel):
@@ -221,10 +218,8 @@ def checkRefinedContainer(case, maxLevel):
         assert b["facesBefore"] == a["facesAfter"]
     # Levels up to maxLevel in the last refined time
     last = case/("%g" % events[-1]["time"])
-    body = (last/"faMesh"/"faceLevel").read_text().split("// * *", 1)[1]
-    n, levels = re.search(r"(\d+)\s*\(([\s\d]*)\)", body).groups()
-    levels = [int(v) for v in levels.split()]
-    assert len(levels) == int(n) == events[-1]["facesAfter"]
+    levels = read_list(last/"faMesh"/"faceLevel")
+    assert len(levels) == events[-1]["facesAfter"]
     assert max(levels) == maxLevel
     out = case/"postProcessing"/"thermoforming"
     summ = sr_csv(out/"summary.csv")

@@ -72,28 +72,57 @@ def _find_key(d, key, prefix=()):
     return None
 
 
-def set_entry(path, key, value, nested=False):
+def set_entry(path, key, value, nested=False, add=False):
     """Set the value of the 'key value;' entry of a dictionary file (through
     foamlib: the rest of the file, comments included, is kept): the
     top-level entry of that key, or with nested the first entry of that key
     at any depth (an entry of a sub-dictionary, e.g. eta of NewtonianCoeffs).
     A string value is OpenFOAM text ("(0 0 -9.81)", "latestTime", "8").
-    A missing key raises LookupError."""
+    A missing key raises LookupError, unless add (a top-level entry is
+    then appended)."""
     path = pathlib.Path(path)
     f = FoamFile(path)
     if nested:
         keywords = _find_key(f.as_dict(), key)
     else:
-        keywords = (key,) if key in f else None
+        keywords = (key,) if key in f or add else None
     if keywords is None:
         raise LookupError("no entry %s in %s" % (key, path))
     f[keywords] = _parsed(value)
 
 
-def get_entry(path, key):
+def get_entry(path, key, nested=False):
     """The value of an entry of a dictionary file (key a keyword or a
-    tuple of keywords of nested sub-dictionaries), as foamlib gives it."""
-    return FoamFile(path)[key]
+    tuple of keywords of nested sub-dictionaries; with nested the first
+    entry of that keyword at any depth), as foamlib gives it (numbers,
+    numpy arrays, strings, sub-dictionaries as dicts).  A missing key
+    raises KeyError."""
+    f = FoamFile(path)
+    if nested:
+        return find_entry(f.as_dict(), key, str(path))
+    return f[key]
+
+
+def entry_text(path, key):
+    """The top-level entry 'key' of a dictionary file as OpenFOAM text
+    ('key { ... }' of a sub-dictionary, e.g. a family block of a material
+    card to write into another case's card), re-written by foamlib."""
+    value = FoamFile(path)[key]
+    if isinstance(value, FoamFile.SubDict):
+        value = value.as_dict()
+    return FoamFile.dumps({key: value}, ensure_header=False).decode()
+
+
+def find_entry(d, key, name="dictionary"):
+    """The value of the first entry 'key' of a dict of foamlib data
+    (FoamFile(...).as_dict()), depth first in file order; KeyError
+    naming it when there is none."""
+    keywords = _find_key(d, key)
+    if keywords is None:
+        raise KeyError("no entry %s in %s" % (key, name))
+    for k in keywords:
+        d = d[k]
+    return d
 
 
 # ---------------------------------------------------------------------------
@@ -133,21 +162,21 @@ def read_boundary(case, time, name):
 
 def read_list(path):
     """The list of a file without entries (polyMesh/points, owner, faces,
-    faMesh/faceLevel, ...): numpy for points and labels, a list of label
-    lists for faces (a binary faceCompactList, which foamlib gives as
-    offsets and connectivity, is split into its faces)."""
+    faMesh/faceLevel, boundary, ...): numpy for points and labels, a list
+    of label lists for faces (a binary faceCompactList, which foamlib gives
+    as offsets and connectivity, is split into its faces), {patch: {entry:
+    value}} for a boundary file."""
     f = FoamFile(path)
     data = f[None]
     if f.class_ == "faceCompactList" and f.format == "binary":
         offsets, conn = (np.asarray(a, dtype=int) for a in data)
         return [conn[a:b].tolist()
                 for a, b in zip(offsets[:-1], offsets[1:])]
-    if isinstance(data, np.ndarray):
-        return data
-    try:
-        return np.asarray(data)
-    except ValueError:                           # faces of varying size
-        return [list(map(int, face)) for face in data]
+    if f.class_ in ("faceList", "faceCompactList"):
+        return [[int(i) for i in face] for face in data]
+    if f.class_ in ("polyBoundaryMesh", "faBoundaryMesh"):
+        return {name: dict(patch) for name, patch in data}
+    return np.asarray(data)
 
 
 def time_dirs(case):
@@ -191,5 +220,6 @@ class Timing:
 
 
 __all__ = ["REPO", "foam_env", "write_foam_dict", "set_entry", "get_entry",
+           "find_entry", "entry_text",
            "read_internal", "read_field", "read_boundary", "read_list",
            "time_dirs", "Timing", "resource"]

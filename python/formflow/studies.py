@@ -26,7 +26,7 @@ import shutil
 
 import numpy as np
 
-from .foamcase import write_foam_dict
+from .foamcase import get_entry, set_entry, write_foam_dict
 
 CONTROL_DICT = """application     materialCurves;
 startFrom       startTime;
@@ -79,10 +79,24 @@ def copyCase(tutorial, runDir):
 
 
 def load_dat(path):
-    """A postProcessing .dat file: '# a b c' header, then rows."""
+    """Columns of a postProcessing .dat file as {name: numpy array}: the
+    column names are the last commented line ('# a b c') before the rows
+    (pressForce.dat has one header line, membrane.dat and refinement's
+    faces.dat a title line first).  The one .dat loader of the project."""
+    names = []
     with open(path) as f:
-        names = f.readline().lstrip("#").split()
-    data = np.loadtxt(path, ndmin=2)
+        for line in f:
+            if not line.strip():
+                continue
+            if not line.startswith("#"):
+                break
+            names = line.lstrip("#").split()
+    data = np.loadtxt(path, comments="#", ndmin=2)
+    if data.size and data.shape[1] != len(names):
+        raise ValueError("%s: %d columns, %d names in the header"
+                         % (path, data.shape[1], len(names)))
+    if not data.size:
+        data = np.zeros((0, len(names)))
     return {name: data[:, i] for i, name in enumerate(names)}
 
 
@@ -90,15 +104,13 @@ def scaleStepLimits(runDir, dtFactor, keys=SQUEEZE_STEP_LIMITS):
     """Multiply the step limits of runDir/system/controlDict by dtFactor
     and write only at the end (the studies read postProcessing)."""
     path = pathlib.Path(runDir) / "system" / "controlDict"
-    text = path.read_text()
     for key in keys:
-        match = re.search(r"(?m)^%s\s+([^;\s]+);" % key, text)
-        if match is None:
-            raise RuntimeError("study: no %s in %s" % (key, path))
-        value = float(match.group(1)) * dtFactor
-        text = text[:match.start(1)] + "%.12g" % value + text[match.end(1):]
-    text = re.sub(r"(?m)^writeInterval\s+[^;]*;", "writeInterval 1;", text)
-    path.write_text(text)
+        try:
+            value = float(get_entry(path, key)) * dtFactor
+        except KeyError:
+            raise RuntimeError("study: no %s in %s" % (key, path)) from None
+        set_entry(path, key, "%.12g" % value)
+    set_entry(path, "writeInterval", 1)
 
 
 def pressForceAtClosure(runDir):

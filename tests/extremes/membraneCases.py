@@ -8,10 +8,15 @@ import subprocess
 import sys
 
 import numpy as np
+from foamlib import FoamFile
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
 
 from formflow.foamcase import set_entry, write_foam_dict  # noqa: E402,F401
+# (area fields and points through foamlib: read_area_field(path) is the
+# internal field, one row when uniform; read_points(path) an (n, 3) array)
+from formflow.foamcase import read_internal as read_area_field  # noqa: E402
+from formflow.foamcase import read_list as read_points  # noqa: E402
 from formflow.membraneReference import read_monitor as _read_monitor  # noqa: E402
 
 TUTORIAL = REPO / "tutorials" / "membraneForming" / "circularInflation"
@@ -75,10 +80,10 @@ def tutorial_case(root, name, pressure=None, card=None, end=None,
     shutil.copytree(TUTORIAL, case)
     shutil.copytree(case / "0.orig", case / "0")
     props = case / "constant" / "membraneProperties"
-    text = props.read_text()
     if pressure is not None:
-        text = re.sub(r"pressure\s+table\s*\([^;]*\);", pressure, text)
-    props.write_text(text + extra)
+        del FoamFile(props)["pressure"]
+        extra = pressure + "\n" + extra
+    props.write_text(props.read_text() + extra)
     if card is not None:
         (case / "constant" / "materialProperties").write_text(
             card((case / "constant" / "materialProperties").read_text()))
@@ -160,39 +165,6 @@ def time_dirs(case):
     return sorted((d for d in pathlib.Path(case).iterdir()
                    if d.is_dir() and re.fullmatch(r"[0-9.eE+-]+", d.name)),
                   key=lambda d: float(d.name))
-
-
-def _foam_list(text):
-    text = text[text.index("}") + 1:]
-    m = re.search(r"(?m)^(\d+)\s*\(", text)
-    n = int(m.group(1))
-    entries = re.findall(r"\d*\([^()]*\)|[^\s()]+", text[m.end():])
-    return entries[:n]
-
-
-def read_points(path):
-    return np.array([[float(v) for v in e.strip("()").split()]
-                     for e in _foam_list(pathlib.Path(path).read_text())])
-
-
-def read_area_field(path):
-    """internalField of an area scalar or vector/tensor field (uniform:
-    one value, as a 1-element array)."""
-    text = pathlib.Path(path).read_text()
-    m = re.search(r"internalField\s+uniform\s+([^;]+);", text)
-    if m:
-        return np.array([[float(v) for v in
-                          m.group(1).strip("()").split()]])
-    body = text[text.index("internalField"):]
-    m = re.search(r"(\d+)\s*\(", body)
-    count = int(m.group(1))
-    rest = body[m.end():]
-    if rest.lstrip().startswith("("):
-        vals = [[float(v) for v in e.strip("()").split()]
-                for e in re.findall(r"\([^()]*\)", rest)[:count]]
-    else:
-        vals = [[float(v)] for v in rest.split(")")[0].split()[:count]]
-    return np.array(vals)
 
 
 def field_ranges(case, time=None):

@@ -23,6 +23,7 @@ import subprocess
 
 import numpy as np
 import pytest
+from foamlib import FoamFieldFile, FoamFile
 
 from conftest import REPO
 from formflow import foamcase  # noqa: E402  (python/formflow, via conftest)
@@ -55,9 +56,9 @@ def film_case(root, name, tutorial=FILM, end=0.1, refine=None):
     shutil.copytree(case / "0.orig", case / "0")
     bmd = case / "system" / "blockMeshDict"
     for key in ["nX", "nGap", "nMelt", "nAir"]:
-        match = re.search(r"(?m)^%s\s+(\d+);" % key, bmd.read_text())
-        if match:
-            set_entry(bmd, key, "%d" % max(int(match.group(1)) // 2, 1))
+        n = FoamFile(bmd).get(key)
+        if n is not None:
+            set_entry(bmd, key, "%d" % max(int(n) // 2, 1))
     cd = case / "system" / "controlDict"
     set_entry(cd, "endTime", "%g" % end)
     set_entry(cd, "writeInterval", "%g" % end)
@@ -104,32 +105,26 @@ def latest_time(case):
 
 
 def internal_values(path):
-    """The internal field of an ascii field file, flat numpy array."""
-    text = pathlib.Path(path).read_text()
-    m = re.search(r"internalField\s+uniform\s+\(?([^;)]*)\)?;", text)
-    if m:
-        return np.array([float(v) for v in m.group(1).split()])
-    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(",
-                  text)
-    assert m, "cannot read internalField of %s" % path
-    n = int(m.group(2))
-    body = text[m.end():]
-    end = body.index("\n)")
-    values = np.array([float(v) for v in
-                       body[:end].replace("(", " ").replace(")", " ")
-                       .split()])
-    assert values.size % n == 0, path
-    return values
+    """The internal field of a field file, flat (foamcase.read_internal)."""
+    return foamcase.read_internal(path).ravel()
 
 
 def card_value(key, keyword="", after=None):
     """The number of the first 'key [keyword] value;' entry of the PA6GF47
-    card (after the text `after`, e.g. a coefficient sub-dictionary)."""
-    card = (REPO / "etc" / "materials" / "PA6GF47").read_text()
+    card (in the sub-dictionary `after`, e.g. NakamuraCoeffs, if given),
+    read with foamlib."""
+    card = FoamFile(REPO / "etc" / "materials" / "PA6GF47").as_dict()
     if after is not None:
-        card = card[card.index(after):]
-    return float(re.search(r"(?m)^\s*%s\s+%s\s*([-+0-9.eE]+);"
-                           % (key, keyword), card).group(1))
+        card = foamcase.find_entry(card, after, "PA6GF47")
+    value = foamcase.find_entry(card, key, "PA6GF47")
+    if keyword:
+        assert value[0] == keyword, (key, value)
+        value = value[1]
+    return float(value)
+
+
+#: The uniform temperatures of the boundary conditions of 0/T
+T_ENTRIES = ("value", "inletValue", "refValue", "Ttool")
 
 
 def temperature_bounds(case, Xmax):
@@ -138,14 +133,14 @@ def temperature_bounds(case, Xmax):
     'Ttool v' of the initial field and its tool conditions).  The latent
     allowance is Xmax dH/Cp of the PA6GF47 card when thermal and
     crystallisation are on; viscous heating is off in every cell."""
-    text = (pathlib.Path(case) / "0" / "T").read_text()
-    values = [float(v) for v in
-              re.findall(r"(?:uniform|Ttool)\s+([-+0-9.eE]+)", text)]
-    props = (pathlib.Path(case) / "constant" /
-             "squeezeFlowProperties").read_text()
+    values = list(foamcase.read_field(case, 0, "T"))
+    for entries in foamcase.read_boundary(case, 0, "T").values():
+        values += [float(entries[key]) for key in T_ENTRIES
+                   if key in entries and np.ndim(entries[key]) == 0]
+    props = FoamFile(pathlib.Path(case) / "constant" /
+                     "squeezeFlowProperties")
     latent = 0.0
-    if re.search(r"(?m)^\s*thermal\s+on;", props) and \
-            re.search(r"(?m)^\s*crystallisation\s+on;", props):
+    if props.get("thermal") is True and props.get("crystallisation") is True:
         latent = Xmax*card_value("dH")/card_value("Cp", "constant")
     return min(values), max(values) + latent
 
@@ -310,14 +305,16 @@ def test_final_gap(tmp_path, foam_env, request):
 # ---------------------------------------------------------------------------
 
 def tait_card(B):
-    text = (REPO / "etc" / "materials" / "PA6GF47").read_text()
-    start = text.index("equationOfState")
-    end = text.index("viscosity", start)
-    block = text[start:end]
-    block = re.sub(r"(?m)^(\s*b3m\s+)[^;]*;", r"\g<1>%g;" % B, block)
-    block = re.sub(r"(?m)^(\s*b3s\s+)[^;]*;", r"\g<1>%g;" % B, block)
-    return block + ("viscosity { model Newtonian; NewtonianCoeffs "
-                    "{ eta 1e4; } }\n")
+    """The card's equationOfState with b3m = b3s = B and a Newtonian
+    viscosity, as materialProperties text (foamlib)."""
+    eos = FoamFile(REPO / "etc" / "materials" / "PA6GF47")[
+        "equationOfState"].as_dict()
+    coeffs = eos["TaitCoeffs"]
+    assert "b3m" in coeffs and "b3s" in coeffs, coeffs
+    coeffs["b3m"] = coeffs["b3s"] = B
+    return FoamFile.dumps({"equationOfState": eos, "viscosity": {
+        "model": "Newtonian", "NewtonianCoeffs": {"eta": 1e4}}},
+        ensure_header=False).decode()
 
 
 @pytest.mark.parametrize("B", [1e7, 1e8, 1e9, 1e10])
@@ -363,11 +360,12 @@ def test_crystallisation_temperature(tmp_path, foam_env, request, where):
     cell(request, "crystallisation temperature",
          "%s (%.2f K)" % (where, T0))
     case = film_case(tmp_path, "cryst", tutorial=NON_ISOTHERMAL, end=0.1)
-    Tfile = case / "0" / "T"
-    text = Tfile.read_text()
-    text = re.sub(r"uniform\s+[-+0-9.eE]+;", "uniform %g;" % T0, text)
-    text = re.sub(r"Ttool(\s+)[-+0-9.eE]+;", r"Ttool\g<1>%g;" % T0, text)
-    Tfile.write_text(text)
+    Tfile = FoamFieldFile(case / "0" / "T")
+    Tfile.internal_field = T0
+    for patch, entries in foamcase.read_boundary(case, 0, "T").items():
+        for key in T_ENTRIES:
+            if key in entries and np.ndim(entries[key]) == 0:
+                Tfile.boundary_field[patch][key] = T0
     code, log = solve(foam_env, case)
     f = check(request, code, log, case)
     if f is not None:
