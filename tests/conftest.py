@@ -153,3 +153,31 @@ def assert_fatal_io(run, entry, file="materialProperties"):
     assert "FOAM FATAL IO ERROR" in run.log, run.log[-3000:]
     assert file in run.log, run.log[-3000:]
     assert entry in run.log, run.log[-3000:]
+
+
+MIN_PNG_BYTES = 10000       # a figure with axes, lines and text
+
+
+def assert_png(path, min_bytes=MIN_PNG_BYTES):
+    """path is a PNG file of at least min_bytes (issue 12: the tutorials'
+    pictures)."""
+    path = pathlib.Path(path)
+    assert path.is_file(), "no picture %s" % path
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", path
+    assert path.stat().st_size > min_bytes, (path, path.stat().st_size)
+
+
+def plot_tutorial(env, kind, case, *args):
+    """scripts/plotTutorial <kind> <case> [args] on a test's case; returns
+    the picture postProcessing/plots/<name>.png after assert_png."""
+    args = [str(a) for a in args]
+    proc = run_app(env, [sys.executable, str(REPO / "scripts" / "plotTutorial"),
+                         kind, str(case), *args], case,
+                   log="log.plotTutorial." + kind)
+    name = args[args.index("--name") + 1] if "--name" in args else \
+        {"stefan": "pressForce"}.get(kind, kind)
+    png = pathlib.Path(case) / "postProcessing" / "plots" / (name + ".png")
+    assert "plotTutorial: wrote %s" % png.resolve() in proc.stdout, \
+        proc.stdout
+    assert_png(png)
+    return png

@@ -211,6 +211,15 @@ def test_inflation_sheet_volume(inflation):
     assert mon["minH"][-1] < 0.8 * H0
 
 
+def test_inflation_pictures(inflation):
+    """Issue 12: the Allrun's pictures on this run: the pole height against
+    the shooting reference and the energy balance."""
+    from conftest import plot_tutorial
+    case, log, mon = inflation
+    plot_tutorial(None, "inflation", case)
+    plot_tutorial(None, "energy", case)
+
+
 def test_inflation_energy_balance(inflation):
     case, log, mon = inflation
     W = mon["externalWork"]
@@ -732,6 +741,8 @@ def test_cup_forming_tutorial(tmp_path, foam_env):
                + mon["dissipatedEnergy"])
     err = np.max(np.abs(W - balance)) / W[-1]
     print("cup energy balance error", err)
+    from conftest import plot_tutorial
+    plot_tutorial(foam_env, "energy", case)     # issue 12: the picture
     assert err < 0.02
     h = read_area_scalar(case / t / "h", len(labels))
     tc = read_area_scalar(case / t / "contactTime", len(labels))

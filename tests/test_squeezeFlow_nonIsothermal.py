@@ -95,6 +95,20 @@ def test_melt_mass_conserved(runs):
         assert abs(m["meltMass"][-1]/m["meltMass"][0] - 1) < 5e-3
 
 
+def test_pictures(runs, foam_env):
+    """Issue 12: the Allrun's pictures on this run: the energy balance,
+    force and crystallinity, and the fibre orientation with the cell
+    centres of writeCellCentres."""
+    from conftest import plot_tutorial
+    (case, _), _ = runs
+    run_app(foam_env, ["postProcess", "-func", "writeCellCentres",
+                       "-latestTime"], case)
+    plot_tutorial(foam_env, "thermal", case)
+    plot_tutorial(foam_env, "fibres", case)
+    log = (case / "log.plotTutorial.fibres").read_text()
+    assert "melt cells" in log, log
+
+
 def test_orientation_realisable(runs):
     (case, _), _ = runs
     fe = load_dat(case / "postProcessing/fieldExtrema/0/fieldExtrema.dat")

@@ -20,7 +20,7 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import REPO, run_app, run_tutorial_variant
+from conftest import REPO, assert_png, run_app, run_tutorial_variant
 from formflow.foamcase import set_entry  # noqa: E402  (python/formflow, via conftest)
 from formflow.studies import load_dat  # noqa: E402
 
@@ -87,6 +87,8 @@ def test_thin_disc_flat_front_formula(tmp_path, foam_env):
     flat-front formula itself holds within 3 % for a free front."""
     thin = run_tutorial_variant(foam_env, TUTORIAL, tmp_path, "-thinDisc",
                                 "thinDisc")
+    # Issue 12: the Allrun ends with the force picture
+    assert_png(thin / "postProcessing" / "plots" / "pressForce.png")
     d = load_dat(thin / "postProcessing/pressForce/0/pressForce.dat")
     h = d["gap"]
     R = stefanTheory.discRadius(THIN_R0, THIN_H0, h)

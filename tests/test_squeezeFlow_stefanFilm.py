@@ -95,6 +95,20 @@ def test_force_against_closed_form(default_run):
     assert d["gap"][-1] == pytest.approx(1e-3, rel=1e-9)
 
 
+def test_picture(default_run):
+    """Issue 12: the Allrun's picture, the force against the closed form
+    (plotTutorial stefan with the tutorial's Allrun arguments), on this
+    run."""
+    from conftest import plot_tutorial
+    case, log = default_run
+    plot_tutorial(None, "stefan", case, "--geometry", "planar", "--film",
+                  "--mu", MU, "--length0", L, "--h0", H0)
+    text = (case / "log.plotTutorial.stefan").read_text()
+    # The picture's error is the test's: within 1 % (measured -0.60 %)
+    m = re.search(r"8 mu V L\^3/h\^3: (\S+) % to (\S+) %", text)
+    assert m and max(abs(float(v)) for v in m.groups()) < 1.0, text
+
+
 def test_melt_mass_balance(default_run):
     case, log = default_run
     m = load_dat(case / "postProcessing" / "meltMass" / "0" / "meltMass.dat")
@@ -167,6 +181,16 @@ def test_ax_force_against_closed_form(default_run_ax):
     # wedge's exact force; band 1 % (measured maximum plus 0.4 % margin).
     assert np.all(np.abs(err) < 0.01), (err.min(), err.max())
     assert np.all(d["controlMode"] == 0)
+
+
+def test_ax_picture(default_run_ax):
+    """Issue 12: the Allrun's picture of stefanFilmAxisymmetric (the force
+    against the wedge's exact force) on this run."""
+    from conftest import plot_tutorial
+    case, log = default_run_ax
+    plot_tutorial(None, "stefan", case, "--geometry", "disc", "--film",
+                  "--mu", MU, "--length0", L, "--h0", H0, "--wedge-angle",
+                  2.5, "--force-scale", 72)
 
 
 def test_ax_melt_mass_balance(default_run_ax):

@@ -16,6 +16,7 @@ REPO = pathlib.Path(__file__).resolve().parents[1]
 TUT = REPO/"tutorials"/"thermoforming"
 BIN = REPO/"platforms"/"linux64GccDPInt32Opt"/"bin"
 
+from conftest import assert_png  # noqa: E402
 from formflow import mouldGeometry as mg  # noqa: E402
 from formflow import sheetResults as sr  # noqa: E402
 from formflow import thermoformingTheory as tt  # noqa: E402
@@ -114,6 +115,7 @@ def test_bubble_coarse(foam_env, tmp_path):
     for png in ("thickness_stages.png", "profile.png", "strainArrows.png",
                 "bubbleThickness.png"):
         assert (case/"postProcessing"/"thermoforming"/png).stat().st_size
+    assert_png(case/"postProcessing"/"plots"/"energy.png")     # issue 12
 
 
 def sr_csv(path):
@@ -160,6 +162,7 @@ def test_cup_coarse(foam_env, tmp_path):
     summ = sr_csv(out/"summary.csv")
     assert abs(summ["volumeChange"]).max() < 5e-3
     assert (out/"cupThickness.png").stat().st_size > 5000
+    assert_png(case/"postProcessing"/"plots"/"energy.png")     # issue 12
 
 
 @pytest.mark.skipif(not (BIN/"membraneFormingFoam").exists(),
@@ -229,6 +232,7 @@ def checkRefinedContainer(case, maxLevel):
                 "contours_YZ.png", "thickness_XZ.png", "thickness_YZ.png",
                 "faceCount.png", "profile.png"):
         assert (out/png).stat().st_size > 5000
+    assert_png(case/"postProcessing"/"plots"/"energy.png")     # issue 12
     cost = (case/"postProcessing"/"cost.dat").read_text()
     assert "events %d" % len(events) in cost
     return events, sr_csv(out/"contact.csv")["firstContact"]

@@ -12,12 +12,11 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import REPO
+from conftest import REPO, assert_png
 from formflow import stefanTheory
 from formflow import tutorialPlots as tp
 
 PLOT = REPO / "scripts" / "plotTutorial"
-MIN_PNG = 10000         # [bytes]: a figure with axes, lines and text
 
 
 def plot(*args, check=True):
@@ -50,13 +49,6 @@ def press_force_case(case, factor=0.99, n=60):
               ["time", "gap", "velocity", "force", "controlMode"],
               [t, h, V, F, np.zeros_like(t)])
     return t
-
-
-def assert_png(path):
-    path = pathlib.Path(path)
-    assert path.is_file(), path
-    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", path
-    assert path.stat().st_size > MIN_PNG, (path, path.stat().st_size)
 
 
 def test_help():

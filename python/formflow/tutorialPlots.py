@@ -75,15 +75,23 @@ def monitorFiles(case, name):
 
 def _readDat(path):
     """One .dat monitor: studies.load_dat (one header line naming the
-    columns), or membraneReference.read_monitor when the column names are
-    on the second comment line (membrane.dat)."""
+    columns); when that line does not name every column (membrane.dat
+    has a line of units first), the last comment line that does."""
     try:
         data = load_dat(path)
-        ncol = np.loadtxt(path, ndmin=2).shape[1]
-        if len(data) == ncol and "time" in data:
+        values = np.loadtxt(path, ndmin=2)
+        if len(data) == values.shape[1] and "time" in data:
             return data
-        from .membraneReference import read_monitor
-        return read_monitor(path)
+        with open(path) as f:
+            heads = [ln.lstrip("#").split() for ln in f
+                     if ln.startswith("#")]
+        names = [h for h in heads if len(h) == values.shape[1]]
+        if not names:
+            raise ValueError("no comment line names its %d columns"
+                             % values.shape[1])
+        names = names[-1]
+        names[0] = "time" if names[0].lower() == "time" else names[0]
+        return {n: values[:, i] for i, n in enumerate(names)}
     except (OSError, ValueError, IndexError) as e:
         raise PlotInputError("cannot read %s: %s" % (path, e)) from e
 
@@ -204,6 +212,13 @@ def plotStefan(case, geometry, mu, length0, h0, film=False, wedgeAngle=None,
         ax.plot(LbyH, F, st, lw=1.5, label=label)
         ex.plot(LbyH, 100*(d["force"]/F - 1), st, lw=1.5,
                 label="against " + label)
+    if not film and LbyH.min() < 10 < LbyH.max():
+        # The tests compare from L/h = 10 on: shorter, the front's end
+        # region is not small against the melt
+        for a in (ax, ex):
+            a.axvspan(LbyH.min(), 10, color="0.9", zorder=0)
+        ex.text(10, ex.get_ylim()[0], " tests: %s >= 10" % sym, va="bottom",
+                fontsize=8, color="0.4")
     ax.set_yscale("log")
     ax.set_ylabel("press force " + unit)
     ax.set_title("%s: press force, %s\nmu = %g Pa s, %s0 = %g mm, h0 = %g mm"
