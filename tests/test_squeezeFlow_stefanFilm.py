@@ -24,8 +24,10 @@ import shutil
 
 import numpy as np
 import pytest
+from foamlib import FoamFile
 
 from conftest import REPO, run_app
+from formflow.foamcase import set_entry  # noqa: E402
 from formflow.studies import load_dat  # noqa: E402  (python/formflow, via conftest)
 
 TUTORIAL = REPO / "tutorials" / "squeezeFlow" / "stefanFilm"
@@ -46,11 +48,11 @@ def run_case(tmp_path, foam_env, name="case", nGap=None, tutorial=TUTORIAL):
     shutil.copytree(case / "0.orig", case / "0")
     if nGap is not None:
         path = case / "system" / "blockMeshDict"
-        text = path.read_text()
-        text = re.sub(r"(?m)^(n[XR])\s+\d+;", r"\g<1> %d;" % (10*nGap),
-                      text)
-        text = re.sub(r"(?m)^nGap\s+\d+;", "nGap %d;" % nGap, text)
-        path.write_text(text)
+        along = [key for key in ("nX", "nR") if key in FoamFile(path)]
+        assert along, path
+        for key in along:
+            set_entry(path, key, 10*nGap)
+        set_entry(path, "nGap", nGap)
     run_app(foam_env, ["blockMesh"], case)
     proc = run_app(foam_env, ["squeezeFlowFoam"], case)
     return case, proc.stdout

@@ -19,6 +19,7 @@ import sys
 
 import numpy as np
 import pytest
+from foamlib import FoamFile
 
 from conftest import REPO, assert_png, run_app, run_tutorial_variant
 from formflow.foamcase import read_field, set_entry  # noqa: E402  (python/formflow, via conftest)
@@ -78,10 +79,12 @@ def prepare_short(tmp_path, foam_env, LbyH, travel, nGap, name):
                        ("h0", "%.12g" % h0), ("nMelt", nMelt),
                        ("nAir", nAir), ("nGap", nGap)]:
         set_entry(bm, key, value)
-    sf = case / "system" / "setFieldsDict"
-    sf.write_text(re.sub(r"box \(-1 -1 -1\) \(\S+ 1 1\)",
-                         "box (-1 -1 -1) (%.12g 1 1)" % (L0*1e-3),
-                         sf.read_text()))
+    sf = FoamFile(case / "system" / "setFieldsDict")
+    [(source, region)] = sf["regions"]               # one boxToCell
+    lower, upper = region["box"]
+    assert list(lower) == [-1, -1, -1] and list(upper[1:]) == [1, 1], region
+    region["box"] = (lower, [L0*1e-3, 1, 1])
+    sf["regions"] = [(source, region)]
     cd = case / "system" / "controlDict"
     set_entry(cd, "endTime", "%.12g" % (h0 - 1))   # V = 1 mm/s
     set_entry(cd, "writeInterval", "%.12g" % ((h0 - 1)/4))
@@ -338,10 +341,7 @@ def test_bad_negative_gap(tmp_path, foam_env):
 
 def test_bad_missing_material_entry(tmp_path, foam_env):
     def edit(case):
-        m = case / "constant" / "materialProperties"
-        text = m.read_text()
-        text = re.sub(r"viscosity\s*\{.*?\n\}\n", "", text, flags=re.S)
-        m.write_text(text)
+        del FoamFile(case / "constant" / "materialProperties")["viscosity"]
     log = bad_case(tmp_path, foam_env, edit)
     assert "FOAM FATAL IO ERROR" in log
     assert "materialProperties" in log and "viscosity" in log

@@ -115,10 +115,7 @@ def reference_pressure_curve(c10, c01, l0s):
 
 
 def read_monitor(path):
-    """Columns of a membrane.dat (two commented header lines, the second
-    the column names) as a dict of numpy arrays."""
-    with open(path) as f:
-        lines = f.read().splitlines()
-    names = lines[1].lstrip("#").split()
-    data = np.loadtxt(path, comments="#", ndmin=2)
-    return {n: data[:, i] for i, n in enumerate(names)}
+    """Columns of a membrane.dat as a dict of numpy arrays
+    (studies.load_dat)."""
+    from .studies import load_dat
+    return load_dat(path)

@@ -10,7 +10,9 @@ import pathlib
 import re
 import shutil
 
-from .foamcase import REPO, Timing, foam_env, write_foam_dict
+from .foamcase import (REPO, Timing, entry_text, foam_env, set_entry,
+                       write_foam_dict)
+from .studies import load_dat
 
 # ---------------------------------------------------------------------------
 # Common mesh: the stefanFilm channel (half film, symmetry at x = 0, vent at
@@ -136,9 +138,7 @@ def field(path, cls, dims, internal, patches):
             bc = "type empty;"
         body += "    %s { %s }\n" % (name, bc)
     body += "}\n"
-    p = write_foam_dict(path, body)
-    p.write_text(p.read_text().replace("class       dictionary",
-                                       "class       " + cls))
+    write_foam_dict(path, body, cls=cls)
 
 
 def common_case(case, app, nx, ny, steps):
@@ -173,19 +173,8 @@ MELT_CARD = {
 
 
 def card_block(name):
-    """A family block of the shipped PA6GF47 card (balanced braces)."""
-    text = (REPO / "etc" / "materials" / "PA6GF47").read_text()
-    text = re.sub(r"//[^\n]*", "", text)
-    start = re.search(r"(?m)^%s\s*\{" % name, text).start()
-    depth, i = 0, text.index("{", start)
-    while True:
-        if text[i] == "{":
-            depth += 1
-        elif text[i] == "}":
-            depth -= 1
-            if depth == 0:
-                return text[start:i + 1] + "\n"
-        i += 1
+    """A family block of the shipped PA6GF47 card (foamcase.entry_text)."""
+    return entry_text(REPO / "etc" / "materials" / "PA6GF47", name) + "\n"
 
 
 def squeeze_case(case, nx, ny, steps, physics=None):
@@ -195,8 +184,9 @@ def squeeze_case(case, nx, ny, steps, physics=None):
     write_foam_dict(case / "system" / "fvSolution",
                     FVSOLUTION_SQUEEZE % (SOLVERS, N_OUTER, RELAX))
     card = MELT_CARD["rhoConst"] + MELT_CARD["viscosity"]
+    # verbose: run_timed reads the ExecutionTime line of every step
     props = {"thermal": "off", "crystallisation": "off",
-             "fibreOrientation": "off"}
+             "fibreOrientation": "off", "verbose": "on"}
     if physics == "Tait":
         card = card_block("equationOfState") + MELT_CARD["viscosity"]
     elif physics == "thermal":
@@ -411,27 +401,21 @@ def stefan_film_case(case, refine, steps, dt):
     shutil.copytree(src / "constant", case / "constant")
     shutil.copytree(src / "0.orig", case / "0")
     bmd = case / "system" / "blockMeshDict"
-    text = bmd.read_text()
-    text = re.sub(r"(?m)^nX\s+\d+;", "nX      %d;" % (160 * refine), text)
-    text = re.sub(r"(?m)^nGap\s+\d+;", "nGap    %d;" % (16 * refine), text)
-    bmd.write_text(text)
+    set_entry(bmd, "nX", 160 * refine)
+    set_entry(bmd, "nGap", 16 * refine)
     cd = case / "system" / "controlDict"
-    text = cd.read_text()
     for key, value in [("endTime", "%.12g" % (steps * dt)),
                        ("deltaT", "%g" % dt), ("adjustTimeStep", "no"),
                        ("writeInterval", "%.12g" % (steps * dt)),
                        ("writeFormat", "binary")]:
-        text = re.sub(r"(?m)^%s\s+[^;]*;" % key, "%s %s;" % (key, value),
-                      text)
-    cd.write_text(text)
+        set_entry(cd, key, value)
     return case
 
 
 def last_force(case):
-    f = case / "postProcessing" / "pressForce" / "0" / "pressForce.dat"
-    rows = [l.split() for l in f.read_text().splitlines()
-            if l.strip() and not l.startswith("#")]
-    return float(rows[-1][0]), float(rows[-1][3])
+    d = load_dat(case / "postProcessing" / "pressForce" / "0"
+                 / "pressForce.dat")
+    return float(d["time"][-1]), float(d["force"][-1])
 
 
 def bench_parallel(args, work):

@@ -27,6 +27,7 @@ from foamlib import FoamFieldFile, FoamFile
 
 from conftest import REPO
 from formflow import foamcase  # noqa: E402  (python/formflow, via conftest)
+from formflow.studies import load_dat  # noqa: E402
 
 pytestmark = pytest.mark.slow
 
@@ -179,11 +180,9 @@ def assert_bounded(case):
 
 
 def last_force(case):
-    path = case / "postProcessing" / "pressForce" / "0" / "pressForce.dat"
-    rows = [l.split() for l in path.read_text().splitlines()
-            if l.strip() and not l.startswith("#")]
-    return {"time": float(rows[-1][0]), "gap": float(rows[-1][1]),
-            "force": float(rows[-1][3])}
+    d = load_dat(case / "postProcessing" / "pressForce" / "0"
+                 / "pressForce.dat")
+    return {key: float(d[key][-1]) for key in ("time", "gap", "force")}
 
 
 def check(request, code, log, case):

@@ -24,6 +24,7 @@ import numpy as np
 
 from formflow import hatGeometry as g  # noqa: E402
 from formflow import sheetio  # noqa: E402
+from formflow.studies import load_dat  # noqa: E402
 
 AVRAMI_N = 2.5      # etc/materials/PA6GF47, crystallisation
 
@@ -68,15 +69,15 @@ def main():
         out["clock time [s]"] = float(m[-1][1])
     out["squeeze reports"] = log.count("squeezed between two tools")
 
-    mon = np.loadtxt("postProcessing/membrane/0/membrane.dat", ndmin=2)
-    t, K, W = mon[:, 0], mon[:, 5], mon[:, 6]
+    mon = load_dat("postProcessing/membrane/0/membrane.dat")
+    t, K, W = mon["time"], mon["kineticEnergy"], mon["externalWork"]
     Wmax = max(np.max(np.abs(W)), 1e-300)
     out["max kinetic energy / max external work"] = float(K.max()/Wmax)
     # The press stage: the kinetic energy against the energy the press
     # puts into the sheet (its viscous dissipation, D column)
     press = t > 6
     if press.any():
-        D = mon[:, 10]
+        D = mon["dissipatedEnergy"]
         dD = D[press][-1] - D[~press][-1]
         out["press 6-8 s: max K [J]"] = float(K[press].max())
         out["press 6-8 s: dissipated energy [J]"] = float(dD)
