@@ -427,37 +427,28 @@ const bool quasiStatic =
 const scalar kineticLimit =
     formFlow::readPositiveCoeff(membraneProperties, "kineticLimit", 0.05);
 
-//- Steps between lines of membrane.dat and of the log
-const label monitorInterval =
-    membraneProperties.lookupOrDefault<label>("monitorInterval", 1);
+//- Steps between progress lines of the log.  The lines of membrane.dat
+//  are the membrane functionObject's (writeInterval in system/controlDict)
 const label reportInterval =
     membraneProperties.lookupOrDefault<label>("reportInterval", 1000);
-Info<< "    monitorInterval " << monitorInterval << nl
-    << "    reportInterval " << reportInterval << nl
+Info<< "    reportInterval " << reportInterval << nl
     << "    quasiStatic " << quasiStatic << endl;
 
-if (monitorInterval < 1 || reportInterval < 1)
+if (reportInterval < 1)
 {
     FatalIOErrorInFunction(membraneProperties)
-        << "Entries monitorInterval and reportInterval must be >= 1"
+        << "Entry reportInterval must be >= 1"
         << exit(FatalIOError);
 }
 
-autoPtr<OFstream> monitorPtr;
-if (Pstream::master())
+if (membraneProperties.found("monitorInterval"))
 {
-    const fileName dir
-    (
-        runTime.globalPath()/"postProcessing"/"membrane"/runTime.timeName()
-    );
-    mkDir(dir);
-    monitorPtr.reset(new OFstream(dir/"membrane.dat"));
-    monitorPtr().precision(10);
-    membraneSheet::writeMonitorHeader(monitorPtr());
-    sheet.writeMonitor(monitorPtr(), runTime.value(), 0);
+    WarningInFunction
+        << "Entry monitorInterval of " << membraneProperties.objectPath()
+        << " is ignored: membrane.dat is written by the functionObject"
+        << " membrane (type membraneMonitor) of system/controlDict, every"
+        << " writeInterval steps with writeControl timeStep" << endl;
 }
-
-auto monitor = [&]() -> Ostream& { return monitorPtr(); };
 
 label nSteps = 0;
 

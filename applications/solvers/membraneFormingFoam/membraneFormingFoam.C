@@ -27,7 +27,8 @@ Description
     stick, Coulomb or frictionless contact.  Central-difference
     integration with a lumped mass and the stable step recomputed every
     step (see Foam::membraneSheet).  Case dictionary
-    constant/membraneProperties; monitoring in
+    constant/membraneProperties; monitoring by the functionObject
+    membraneMonitor (libformFlowFunctionObjects) of system/controlDict,
     postProcessing/membrane/<startTime>/membrane.dat.
 
 \*---------------------------------------------------------------------------*/
@@ -52,6 +53,7 @@ Description
 #include "formingSheet.H"
 #include "sheetRefinement.H"
 #include "labelIOList.H"
+#include "progressEstimator.H"
 #include <algorithm>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -77,9 +79,11 @@ int main(int argc, char *argv[])
 
     Info<< "\nStarting time loop\n" << endl;
 
-    const scalar tStart = runTime.value();
     const scalar tEnd = runTime.endTime().value();
-    const scalar clockStart = runTime.elapsedClockTime();
+
+    // Percentage done and remaining wall time of the progress lines, from
+    // the recent rate (the stable step shrinks as the sheet thins)
+    formFlow::progressEstimator progress(runTime.value(), tEnd);
 
     while (runTime.run())
     {
@@ -120,18 +124,12 @@ int main(int argc, char *argv[])
 
         #include "AEqn.H"
 
-        if (nSteps % monitorInterval == 0)
-        {
-            sheet.writeMonitor(monitor(), runTime.value(), dt);
-        }
-
         #include "quasiStaticCheck.H"
         #include "snapThroughCheck.H"
 
         if (nSteps % reportInterval == 0)
         {
-            const scalar elapsed = runTime.elapsedClockTime() - clockStart;
-            const scalar done = (runTime.value() - tStart)/(tEnd - tStart);
+            progress.update(runTime.value());
 
             Info<< "Time = " << runTime.timeName()
                 << "  deltaT = " << dt
@@ -142,7 +140,7 @@ int main(int argc, char *argv[])
                 // (viscous) sheet stores none
                 << "  E_kin/W_ext = "
                 << sheet.kineticEnergy()/max(sheet.externalWork(), VSMALL)
-                << "  ETA = " << elapsed*(1 - done)/max(done, SMALL) << " s"
+                << "  " << progress.report().c_str()
                 << endl;
         }
 

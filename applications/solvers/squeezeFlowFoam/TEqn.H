@@ -16,12 +16,9 @@ if (thermal)
     );
     const surfaceScalarField kappaf("kappaf", fvc::interpolate(kappa));
 
-    volScalarField::Internal Q
-    (
-        IOobject("Q", runTime.timeName(), mesh),
-        mesh,
-        dimensionedScalar(dimPower/dimVolume, Zero)
-    );
+    // The source field is registered for the energy monitor (createFields.H)
+    volScalarField::Internal& Q = heatSourcePtr();
+    Q = dimensionedScalar(dimPower/dimVolume, Zero);
 
     if (crystallisation)
     {
@@ -47,8 +44,6 @@ if (thermal)
     {
         Q += (mu*sqr(shearRate))();
     }
-
-    latentAndViscousPower = gSum(Q.field()*mesh.V().field());
 
     fvScalarMatrix TEqn
     (

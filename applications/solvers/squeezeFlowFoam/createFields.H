@@ -77,6 +77,13 @@ const Switch debugPressure
     squeezeFlowProperties.getOrDefault<Switch>("debugPressure", false)
 );
 
+// The log of every outer iteration (solver residuals, PIMPLE, MULES, field
+// ranges, Courant numbers, press); off: one progress line per step
+const Switch verbose
+(
+    squeezeFlowProperties.getOrDefault<Switch>("verbose", false)
+);
+
 // Bounds a field must keep to be accepted (checkFields.H)
 const scalar alphaTolerance
 (
@@ -287,6 +294,48 @@ squeezeFlowField
 #undef squeezeFlowField
 
 Cp1.rename("Cp.melt");
+
+// Published for the energy monitor (functionObject energyBalance): the air's
+// heat capacity as a field and the latent + viscous heat source of the
+// energy equation [W/m3] (TEqn.H), registered with thermal on only
+autoPtr<volScalarField> Cp2Ptr;
+autoPtr<volScalarField::Internal> heatSourcePtr;
+if (thermal)
+{
+    Cp2Ptr.reset
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                "Cp.air",
+                runTime.timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            mesh,
+            CpAirDim,
+            calculatedFvPatchScalarField::typeName
+        )
+    );
+    heatSourcePtr.reset
+    (
+        new volScalarField::Internal
+        (
+            IOobject
+            (
+                "heatSource",
+                runTime.timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            mesh,
+            dimensionedScalar(dimPower/dimVolume, Zero)
+        )
+    );
+}
 
 volTensorField gradU(fvc::grad(U));
 

@@ -60,6 +60,8 @@ Description
 #include "materialTransport.H"
 #include "pressureIncrementMatrix.H"
 #include "IFstream.H"
+#include "progressEstimator.H"
+#include "muteInfo.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -83,67 +85,100 @@ int main(int argc, char *argv[])
     #include "createTimeControls.H"
     #include "readTimeControls.H"
     #include "createFields.H"
-    #include "createMonitors.H"
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
 
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+    // Percentage done and remaining wall time of the progress lines
+    formFlow::progressEstimator progress
+    (
+        runTime.value(),
+        runTime.endTime().value()
+    );
+
+    // Without verbose the solver lines of a step are silenced and the step
+    // ends with one progress line
+    const bool quiet = !verbose && !debugPressure;
 
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
     {
         #include "readTimeControls.H"
-        #include "CourantNo.H"
-        #include "setDeltaT.H"
+        {
+            const muteInfo mute(quiet);
+            #include "CourantNo.H"
+            #include "setDeltaT.H"
+        }
 
         ++runTime;
 
-        Info<< "Time = " << runTime.timeName() << nl << endl;
+        if (!quiet)
+        {
+            Info<< "Time = " << runTime.timeName() << nl << endl;
+        }
 
         // Close the press: move the upper tool and compress the mesh
         pointField pointsOld(mesh.points());
         thePress.move();
         U.correctBoundaryConditions();
 
-        Info<< "Press: gap = " << thePress.gap()
-            << " m, velocity = " << thePress.velocity() << " m/s" << endl;
-
-        while (pimple.loop())
+        if (!quiet)
         {
-            #include "updateProperties.H"
-            #include "UEqn.H"
+            Info<< "Press: gap = " << thePress.gap()
+                << " m, velocity = " << thePress.velocity() << " m/s"
+                << endl;
+        }
 
-            while (pimple.correct())
+        label nOuter = 0;
+        {
+            const muteInfo mute(quiet);
+
+            while (pimple.loop())
             {
-                #include "pEqn.H"
+                ++nOuter;
+
+                #include "updateProperties.H"
+                #include "UEqn.H"
+
+                while (pimple.correct())
+                {
+                    #include "pEqn.H"
+                }
+            }
+
+            // Transport on the converged conservative flux of the step
+            #include "alphaEqn.H"
+            #include "TEqn.H"
+
+            // Carried with the material, on the same flux
+            {
+                const tmp<volScalarField::Internal> tdilatation
+                (
+                    meshDilatationRate(mesh)
+                );
+                const volScalarField::Internal& dilatation = tdilatation();
+
+                #include "crystallisationEqn.H"
+                #include "fibreEqn.H"
             }
         }
 
-        // Transport on the converged conservative flux of the step
-        #include "alphaEqn.H"
-        #include "TEqn.H"
-
-        // Carried with the material, on the same flux
-        {
-            const tmp<volScalarField::Internal> tdilatation
-            (
-                meshDilatationRate(mesh)
-            );
-            const volScalarField::Internal& dilatation = tdilatation();
-
-            #include "crystallisationEqn.H"
-            #include "fibreEqn.H"
-        }
-
         thePress.updateForce(p, mu, U);
-        Info<< "Press: force = " << thePress.force() << " N" << endl;
+        if (!quiet)
+        {
+            Info<< "Press: force = " << thePress.force() << " N" << endl;
+        }
 
         {
             const word checkStage("end of step");
             #include "checkFields.H"
         }
-        #include "writeMonitors.H"
+
+        // The monitors of the fields (fill fraction, melt mass, extrema,
+        // energy) are functionObjects of system/controlDict
+        thePress.writeData();
 
         runTime.write();
 
@@ -152,8 +187,21 @@ int main(int argc, char *argv[])
             #include "writeSolverState.H"
         }
 
-        runTime.printExecutionTime(Info);
+        progress.update(runTime.value());
+        Info<< "Time = " << runTime.timeName()
+            << "  step " << runTime.timeIndex()
+            << "  outer " << nOuter
+            << "  gap " << thePress.gap() << " m"
+            << "  force " << thePress.force() << " N  "
+            << progress.report().c_str() << endl;
+
+        if (!quiet)
+        {
+            runTime.printExecutionTime(Info);
+        }
     }
+
+    runTime.printExecutionTime(Info);
 
     Info<< "End\n" << endl;
 

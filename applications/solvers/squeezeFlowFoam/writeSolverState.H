@@ -1,10 +1,8 @@
-// The solver's own state at a write time, <time>/uniform/squeezeFlowState:
-// the cumulative monitor sums (melt mass and enthalpy through the vents,
-// heat from the tools, source heat), read back on a restart
-// (createMonitors.H).  Written after every other object of the time, with
-// writeComplete last: a time directory without it was not written to the
-// end (a run killed while writing) and a restart from latestTime moves it
-// aside (incompleteTimes.H)
+// The solver's own state at a write time, <time>/uniform/squeezeFlowState
+// (the monitors keep their sums in uniform/functionObjects).  Written after
+// every other object of the time, with writeComplete last: a time
+// directory without it was not written to the end (a run killed while
+// writing) and a restart from latestTime moves it aside (incompleteTimes.H)
 {
     IOdictionary solverState
     (
@@ -21,10 +19,6 @@
     );
 
     solverState.set("time", runTime.value());
-    solverState.set("meltMassOut", meltMassOut);
-    solverState.set("heatFromTools", heatFromTools);
-    solverState.set("sourceHeat", sourceHeat);
-    solverState.set("ventEnthalpyOutflow", ventEnthalpyOutflow);
     solverState.set("writeComplete", true);
 
     solverState.regIOobject::write();

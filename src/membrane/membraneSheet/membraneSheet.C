@@ -1325,6 +1325,17 @@ Foam::membraneSheet::membraneSheet
     const dictionary* state
 )
 :
+    regIOobject
+    (
+        IOobject
+        (
+            typeName,
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        )
+    ),
     mesh_(mesh),
     aMesh_(aMesh),
     dict_(dict),

@@ -168,6 +168,8 @@ class solidStateModel;
 \*---------------------------------------------------------------------------*/
 
 class membraneSheet
+:
+    public regIOobject
 {
 public:
 
@@ -622,7 +624,9 @@ private:
 public:
 
     //- Runtime type information
-    ClassName("membraneSheet");
+    //- Registered under this name in the fvMesh, for the membrane
+    //  monitor (functionObject membraneMonitor) to find
+    TypeName("membraneSheet");
 
 
     // Constructors
@@ -877,17 +881,17 @@ public:
             //  other side at x - n h) and the faMesh
             void moveMesh(faMesh& aMesh);
 
-            //- Write the column names of membrane.dat
             //- Write the state that a restart needs (reference points and
             //  thickness, positions, half-step velocities, forces, contact
             //  state, stresses, energies, last step) as dictionary entries
             void writeState(Ostream& os) const;
 
-            static void writeMonitorHeader(Ostream& os);
-
-            //- Write a line of membrane.dat
-            void writeMonitor(Ostream& os, const scalar t, const scalar dt)
-                const;
+            //- Not written through the registry: the solver writes the
+            //  restart state (writeState) itself
+            virtual bool writeData(Ostream&) const
+            {
+                return true;
+            }
 };
 
 

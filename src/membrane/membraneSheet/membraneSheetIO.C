@@ -144,36 +144,6 @@ void Foam::membraneSheet::moveMesh(faMesh& aMesh)
 }
 
 
-void Foam::membraneSheet::writeMonitorHeader(Ostream& os)
-{
-    os  << "# time [s], deltaT [s], min h [m], max h [m], "
-        << "contact fraction [-], kinetic energy [J], external work [J], "
-        << "internal energy [J], enclosed volume [m3] (0 unclamped), "
-        << "pressure [Pa], "
-        << "dissipated energy [J], contact work [J], max displacement [m]"
-        << nl
-        << "# time deltaT minH maxH contactFraction kineticEnergy "
-        << "externalWork internalEnergy enclosedVolume pressure "
-        << "dissipatedEnergy contactWork maxDisplacement" << endl;
-}
-
-
-void Foam::membraneSheet::writeMonitor
-(
-    Ostream& os,
-    const scalar t,
-    const scalar dt
-) const
-{
-    const scalarField h(faceThickness());
-
-    os  << t << tab << dt << tab << min(h) << tab << max(h) << tab
-        << contactFraction() << tab << kineticEnergy() << tab
-        << externalWork() << tab << internalEnergy() << tab
-        << (hasClamp_ ? enclosedVolume_ : 0) << tab << pressure() << tab
-        << dissipatedEnergy() << tab << contactWork() << tab
-        << maxDisplacement() << endl;
-}
 void Foam::membraneSheet::writeState(Ostream& os) const
 {
     // Symmetric 2D tensors as (xx xy yy) triples
