@@ -116,6 +116,17 @@ def test_restart_monitors_joined(tmp_path):
     assert np.allclose(d["force"], [10, 20, 25, 35])
 
 
+def test_header_with_leading_blanks(tmp_path):
+    """A header line written padded ('      # time a b', the functionObjects'
+    files) is read too."""
+    path = tmp_path / "postProcessing/energy/0/energy.dat"
+    path.parent.mkdir(parents=True)
+    path.write_text("          # time enthalpy\n1 2\n3 4\n")
+    d = tp.monitor(tmp_path, "energy", ("enthalpy",))
+    assert np.allclose(d["time"], [1, 3]) and np.allclose(d["enthalpy"],
+                                                          [2, 4])
+
+
 def test_thermal_synthetic(tmp_path):
     t = np.linspace(0, 0.25, 50)
     Q = -100*t

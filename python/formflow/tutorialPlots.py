@@ -74,23 +74,27 @@ def monitorFiles(case, name):
 
 
 def _readDat(path):
-    """One .dat monitor: studies.load_dat (one header line naming the
-    columns); when that line does not name every column (membrane.dat
-    has a line of units first), the last comment line that does."""
+    """One .dat monitor with studies.load_dat (the names on the last
+    comment line before the rows); when that fails, the last comment line
+    (leading blanks allowed) that names every column."""
     try:
         data = load_dat(path)
-        values = np.loadtxt(path, ndmin=2)
-        if len(data) == values.shape[1] and "time" in data:
+        if "time" in data:
             return data
+    except (OSError, ValueError, IndexError):
+        pass
+    try:
+        values = np.loadtxt(path, comments="#", ndmin=2)
         with open(path) as f:
-            heads = [ln.lstrip("#").split() for ln in f
-                     if ln.startswith("#")]
+            heads = [ln.strip().lstrip("#").split() for ln in f
+                     if ln.strip().startswith("#")]
         names = [h for h in heads if len(h) == values.shape[1]]
         if not names:
             raise ValueError("no comment line names its %d columns"
                              % values.shape[1])
         names = names[-1]
-        names[0] = "time" if names[0].lower() == "time" else names[0]
+        if names[0].lower() == "time":
+            names[0] = "time"
         return {n: values[:, i] for i, n in enumerate(names)}
     except (OSError, ValueError, IndexError) as e:
         raise PlotInputError("cannot read %s: %s" % (path, e)) from e
@@ -467,8 +471,9 @@ def plotInflation(case, title=None, name="inflation", output=None,
     ax.plot(1e-3*pr, 1e3*Hr, "C3--", lw=1.5,
             label="axisymmetric shooting reference")
     ax.set_ylabel("pole height [mm]")
-    ax.set_title("%s: pole height of the clamped Mooney-Rivlin disc\n"
-                 "C10 = %g Pa, C01 = %g Pa, h0 = %g mm, radius %g mm"
+    ax.set_title("%s: pole height of the clamped disc\n"
+                 "Mooney-Rivlin C10 = %g Pa, C01 = %g Pa, h0 = %g mm, "
+                 "radius %g mm"
                  % (_title(case, title), mr.C10, mr.C01, 1e3*mr.H0,
                     1e3*mr.RADIUS))
     ax.legend(loc="lower right")
