@@ -295,7 +295,7 @@ def test_flat_sheet_vtk51_and_latest_time(flat_case, foam_env, tmp_path):
     vol, sheet_vol = mapped_volume(proc.stdout)
     assert abs(vol/sheet_vol - 1) < 1e-9
     proc = run_map(foam_env, flat_case,
-                   [str(tmp_path / "forming"), "-sourceTime", "2.4"])
+                   [str(tmp_path / "forming"), "-sourceTime", "2.5"])
     assert "forming/2.5/sheet.vtk" in proc.stdout
 
 
@@ -327,9 +327,12 @@ boundaryField
 
 def test_outside_warning(tmp_path, foam_env):
     """A sheet half outside the mesh: a warning with coordinates and a
-    count; the mapped volume is the part inside."""
+    count; the mapped volume is the part inside (allowed by
+    outsideTolerance; the default 1e-3 stops: tests/badInput)."""
     case = box_case(tmp_path / "flow", foam_env, (0, 0, 0), (0.05, 0.1, 0.01),
                     (10, 20, 10))
+    write_foam_dict(case / "system" / "mapFormingToFlowDict",
+                    "outsideTolerance 0.6;\n")
     flat_sheet(tmp_path / "forming" / "0" / "sheet.vtk")
     proc = run_map(foam_env, case, [str(tmp_path / "forming")])
     log = proc.stdout
@@ -697,6 +700,118 @@ def test_sheet_import_no_thickness(foam_env, tmp_path):
                 "--thickness", "0.004"], tmp_path)
     p, f, d = sheetio.read_sheet(tmp_path / "s.vtk")
     assert np.allclose(d["h"], 0.004)
+
+
+def assert_same_sheet(a, b, rtol=1e-11):
+    """Two sheets (read_sheet) equal: points, faces and every array."""
+    (p0, f0, d0), (p1, f1, d1) = a, b
+    assert np.allclose(p0, p1, rtol=rtol, atol=1e-14)
+    assert [list(f) for f in f0] == [list(f) for f in f1]
+    assert sorted(d0) == sorted(d1)
+    for key in d0:
+        assert np.allclose(d0[key], d1[key], rtol=rtol, atol=0), key
+
+
+def test_sheet_import_own_sheet_vtk_vtp(flat_case, foam_env, tmp_path):
+    """The solver's own sheet file (formingSheet::write, through
+    mapFormingToFlow -writeSheet: legacy VTK POLYDATA with FIELD arrays,
+    which meshio does not read) and its .vtp (written by vtk's XML writer)
+    come out of sheetImport as they went in; so does a version 5.1
+    file."""
+    from vtkmodules.vtkIOLegacy import vtkGenericDataObjectReader
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+    write_foam_dict(flat_case / "constant" / "materialProperties", ARC_CARD)
+    src = flat_sheet(tmp_path / "src.vtk", version="5.1",
+                     extra={"X": np.full(144, 0.1)})
+    own = tmp_path / "own.vtk"
+    run_map(foam_env, flat_case, ["-sheet", str(src), "-writeSheet",
+                                  str(own)])
+    reader = vtkGenericDataObjectReader()
+    reader.SetFileName(str(own))
+    reader.Update()
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(str(tmp_path / "own.vtp"))
+    writer.SetInputData(reader.GetOutput())
+    assert writer.Write() == 1
+    ref = sheetio.read_sheet(own)
+    assert sorted(ref[2]) == ["A", "Emolten", "T", "Tlayers", "X", "h",
+                              "theta"]
+    for name in ("own.vtk", "own.vtp", "src.vtk"):
+        out = tmp_path / ("imported_" + name + ".vtk")
+        proc = run_script(foam_env, "sheetImport",
+                          [tmp_path / name, "-o", out], tmp_path)
+        assert "144 faces" in proc.stdout, proc.stdout
+        # 12 significant digits in the files: 1e-11 relative
+        assert_same_sheet(sheetio.read_sheet(out),
+                          ref if name != "src.vtk"
+                          else sheetio.read_sheet(src))
+
+
+def abaqus_inp(path, etypes, section="*SHELL SECTION, ELSET=SHEET,"
+               " MATERIAL=PA6GF47\n2.5, 5"):
+    """A 2 x 1 strip of unit squares in mm (nodes 11..16), the first
+    square as the element type etypes[0] (split in two triangles when
+    it has 3 corners), the second as etypes[1]; element numbers 7, 8,
+    9."""
+    pts = [(0, 0, 0), (1, 0, 0), (2, 0, 0), (0, 1, 0), (1, 1, 0), (2, 1, 0)]
+    lines = ["*NODE"] + ["%d, %g, %g, %g" % (11 + i, *q)
+                         for i, q in enumerate(pts)]
+    lines.append("*ELEMENT, TYPE=%s, ELSET=SHEET" % etypes[0])
+    if etypes[0].startswith("C3D"):
+        lines.append("7, 11, 12, 15, 14, 11, 12, 15, 14")
+    else:
+        lines += ["7, 11, 12, 15", "8, 11, 15, 14"]
+    lines += ["*ELEMENT, TYPE=%s, ELSET=SHEET" % etypes[1],
+              "9, 12, 13, 16, 15", section]
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def test_sheet_import_shell_inp(foam_env, tmp_path):
+    """Abaqus S3 and S4 elements with a uniform *SHELL SECTION thickness:
+    the faces are the elements (node numbers to point labels), h the
+    section's."""
+    inp = abaqus_inp(tmp_path / "shell.inp", ("S3", "S4"))
+    out = tmp_path / "s.vtk"
+    proc = run_script(foam_env, "sheetImport",
+                      [inp, "-o", out, "--scale", "1e-3"], tmp_path)
+    assert "6 points, 3 faces" in proc.stdout, proc.stdout
+    p, f, d = sheetio.read_sheet(out)
+    assert np.allclose(p[:, :2], 1e-3*np.array(
+        [[0, 0], [1, 0], [2, 0], [0, 1], [1, 1], [2, 1]]), atol=1e-15)
+    assert [list(x) for x in f] == [[0, 1, 4], [0, 4, 3], [1, 2, 5, 4]]
+    assert np.allclose(d["h"], 2.5e-3, rtol=1e-12)
+
+
+@pytest.mark.parametrize("etype", ["C3D8R", "C3D8"])
+def test_sheet_import_solid_inp_refused(foam_env, tmp_path, etype):
+    """A solid element (C3D8R: a continuum brick, not a shell) is refused
+    with the file and the element type named; no sheet is written."""
+    inp = abaqus_inp(tmp_path / "solid.inp", (etype, "S4"),
+                     section="*SOLID SECTION, ELSET=SHEET, MATERIAL=PA6GF47")
+    out = tmp_path / "s.vtk"
+    proc = run_script(foam_env, "sheetImport", [inp, "-o", out], tmp_path,
+                      check=False)
+    assert proc.returncode != 0
+    assert str(inp) in proc.stdout and "element type %s" % etype \
+        in proc.stdout and "solid" in proc.stdout, proc.stdout
+    assert not out.exists()
+
+
+def test_sheet_import_volume_vtk_refused(foam_env, tmp_path):
+    """A legacy .vtk of volume cells (hexahedra) is refused, naming the
+    cell type."""
+    import meshio
+    pts = np.array([[x, y, z] for z in (0, 1) for y in (0, 1)
+                    for x in (0, 1)], float)
+    meshio.Mesh(pts, [("hexahedron", np.array([[0, 1, 3, 2, 4, 5, 7, 6]]))],
+                cell_data={"h": [np.array([1.0])]}).write(
+        str(tmp_path / "hex.vtk"), binary=False)
+    proc = run_script(foam_env, "sheetImport",
+                      [tmp_path / "hex.vtk", "-o", tmp_path / "s.vtk"],
+                      tmp_path, check=False)
+    assert proc.returncode != 0
+    assert "vtkHexahedron cells" in proc.stdout, proc.stdout
 
 
 def test_skewed_cells(tmp_path, foam_env):
