@@ -218,8 +218,8 @@ TUTORIAL_PICTURES = {
     "thermoforming/bubbleInflation": "plotTutorial energy",
     "thermoforming/cupForming": "plotTutorial energy",
     "thermoforming/rectangularContainer": "plotTutorial energy",
-    "materialCurves/PA6GF47": "runApplication materialCurves",
-    "hatSection": "plotHatSection",
+    "materialCurves/PA6GF47": "materialCurves: wrote",
+    "hatSection": "hatSection: wrote",
 }
 
 
