@@ -63,8 +63,19 @@ SourceFiles
 #include "coefficients.H"
 #include "meshSearch.H"
 #include "boundBox.H"
+#include "clockTime.H"
+#include "triPointRef.H"
+#include "OStringStream.H"
 
 using namespace Foam;
+
+//- Relative tolerance of -sourceTime against the time names of the
+//  forming case (their printed digits)
+static const scalar timeTolerance = 1e-6;
+
+//- Largest -subdivision: N^3 samples per cell stay far below labelMax and
+//  a cell's samples below a second
+static const label maxSubdivision = 100;
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -81,10 +92,12 @@ static scalar coverage(const scalar zeta, const scalar h, const scalar w)
 }
 
 
-//- Write a mapped internal field: into the existing field file (keeping
-//  its boundary conditions) or into a new one with zeroGradient patches
+//- A mapped field ready to write: the existing field file read (keeping
+//  its boundary conditions) with its internal field replaced, or a new one
+//  with zeroGradient patches.  Nothing is written here, so that a bad
+//  existing file stops the run before any file of the case is changed.
 template<class Type>
-static void writeMapped
+static autoPtr<GeometricField<Type, fvPatchField, volMesh>> mappedField
 (
     const fvMesh& mesh,
     const word& name,
@@ -106,11 +119,11 @@ static void writeMapped
 
     if (io.typeHeaderOk<fieldType>(true))
     {
-        fieldType fld(io, mesh);
-        fld.primitiveFieldRef() = values;
-        fld.write();
+        autoPtr<fieldType> fld(new fieldType(io, mesh));
+        fld->primitiveFieldRef() = values;
         Info<< "    " << name << ": internal field replaced in "
-            << fld.objectPath() << endl;
+            << fld->objectPath() << endl;
+        return fld;
     }
     else if (isFile(io.objectPath()))
     {
@@ -122,18 +135,39 @@ static void writeMapped
     else
     {
         io.readOpt() = IOobject::NO_READ;
-        fieldType fld
+        autoPtr<fieldType> fld
         (
-            io,
-            mesh,
-            dimensioned<Type>(dims, Zero),
-            "zeroGradient"
+            new fieldType
+            (
+                io,
+                mesh,
+                dimensioned<Type>(dims, Zero),
+                "zeroGradient"
+            )
         );
-        fld.primitiveFieldRef() = values;
-        fld.write();
+        fld->primitiveFieldRef() = values;
         Info<< "    " << name << ": new file (zeroGradient patches) "
-            << fld.objectPath() << endl;
+            << fld->objectPath() << endl;
+        return fld;
     }
+    return nullptr;
+}
+
+
+//- The times of a list as names, the first and last ten of a long list
+static string timeNames(const instantList& times)
+{
+    OStringStream os;
+    forAll(times, i)
+    {
+        if (times.size() > 20 && i == 10)
+        {
+            os  << " ... (" << times.size() - 20 << " more)";
+            i = times.size() - 10;
+        }
+        os  << ' ' << times[i].name();
+    }
+    return os.str();
 }
 
 
@@ -170,8 +204,36 @@ static fileName sheetFile(const argList& args)
     label timei = times.size() - 1;
     if (args.found("sourceTime"))
     {
+        if (args.found("latestTime"))
+        {
+            FatalErrorInFunction
+                << "Give -sourceTime or -latestTime, not both"
+                << exit(FatalError);
+        }
+        // The time that has a sheet file, to within the printed digits of
+        // a time name (relative timeTolerance)
         const scalar t = args.get<scalar>("sourceTime");
-        timei = TimePaths::findClosestTimeIndex(times, t);
+        timei = -1;
+        forAll(times, i)
+        {
+            const scalar ti = times[i].value();
+            if (mag(ti - t) <= timeTolerance*max(mag(ti), mag(t)))
+            {
+                timei = i;
+                break;
+            }
+        }
+        if (timei < 0)
+        {
+            FatalErrorInFunction
+                << "-sourceTime " << args["sourceTime"].c_str()
+                << ": no sheet file of the forming case " << formingCase
+                << " at that time (relative tolerance " << timeTolerance
+                << "); the times that have one ("
+                << formingSheet::casePath(formingCase, "<time>")
+                << " or <time>/sheet.vtk) are:" << timeNames(times).c_str()
+                << exit(FatalError);
+        }
     }
     return formingSheet::findInCase(formingCase, times[timei].name());
 }
@@ -244,16 +306,42 @@ int main(int argc, char *argv[])
 
     Info<< nl << "Settings (" << mapDict.objectPath() << ")" << endl;
     label N = formFlow::readCount(mapDict, "subdivision", 3, 1);
+    if (N > maxSubdivision)
+    {
+        formFlow::badCoeff
+        (
+            mapDict, "subdivision",
+            "must be at most " + Foam::name(maxSubdivision)
+          + " (N^3 samples per cell)"
+        );
+    }
     if (args.readIfPresent("subdivision", N))
     {
         Info<< "    subdivision " << N << " (command line)" << endl;
-        if (N < 1)
+        if (N < 1 || N > maxSubdivision)
         {
             FatalErrorInFunction
-                << "-subdivision must be >= 1, not " << N
+                << "-subdivision must be from 1 to " << maxSubdivision
+                << " (N^3 samples per cell), not " << N
                 << exit(FatalError);
         }
     }
+    // Estimated work: every cell's N^3 samples (cells far from the sheet
+    // cost less)
+    const scalar maxSamples =
+        formFlow::readBoundedCoeff(mapDict, "maxSamples", 1, 1e15, 1e9);
+    const scalar nSamplesTotal = scalar(mesh.nCells())*pow3(scalar(N));
+    if (nSamplesTotal > maxSamples)
+    {
+        FatalErrorInFunction
+            << "subdivision " << N << " on " << mesh.nCells()
+            << " cells is " << nSamplesTotal << " samples, more than"
+            << " maxSamples " << maxSamples << " of " << mapDict.objectPath()
+            << " (about 1e6 samples a second): use a smaller subdivision"
+            << " or raise maxSamples" << exit(FatalError);
+    }
+    const scalar outsideTolerance =
+        formFlow::readBoundedCoeff(mapDict, "outsideTolerance", 0, 1, 1e-3);
     const word interpolation =
         formFlow::readEntry<word>(mapDict, "interpolation", "linear");
     if (interpolation != "linear" && interpolation != "faceValue")
@@ -319,13 +407,6 @@ int main(int argc, char *argv[])
         sheet.setThetaFromX(n);
     }
 
-    fileName copyFile;
-    if (args.readIfPresent("writeSheet", copyFile))
-    {
-        sheet.write(copyFile.expand());
-        Info<< "    written to " << copyFile << endl;
-    }
-
     const formingSheetSearch search(sheet, interpolation == "linear");
     const scalar sheetVolume = sheet.volume();
 
@@ -355,6 +436,54 @@ int main(int argc, char *argv[])
                 << " sheet face centres are outside the flow mesh:"
                 << " their melt is not mapped" << endl;
         }
+
+        // The volume of the thick sheet outside the mesh, from samples at
+        // the centroids of the faces' fan triangles at zeta = -h/3, 0, h/3
+        // (the middles of three equal layers), each of a third of the
+        // triangle's h*area
+        const pointField& sp = sheet.points();
+        const faceList& sf = sheet.faces();
+        const vectorField normals(sheet.faceNormals());
+        scalar outsideVolume = 0;
+        scalar sampledVolume = 0;
+        forAll(sf, facei)
+        {
+            const face& f = sf[facei];
+            const scalar h = sheet.h()[facei];
+            const scalar zetas[3] = {-h/3, 0, h/3};
+            for (label k = 1; k + 1 < f.size(); ++k)
+            {
+                const triPointRef tri(sp[f[0]], sp[f[k]], sp[f[k + 1]]);
+                const scalar v = tri.mag()*h/3;
+                for (const scalar zeta : zetas)
+                {
+                    sampledVolume += v;
+                    if (ms.findCell(tri.centre() + zeta*normals[facei]) < 0)
+                    {
+                        outsideVolume += v;
+                    }
+                }
+            }
+        }
+        const scalar outsideFraction =
+            outsideVolume/max(sampledVolume, VSMALL);
+        Info<< "    fraction of the sheet's volume not in the flow mesh: "
+            << outsideFraction << " (outsideTolerance "
+            << outsideTolerance << ")" << endl;
+        if (outsideFraction > outsideTolerance)
+        {
+            FatalErrorInFunction
+                << "Sheet " << file << ": a fraction " << outsideFraction
+                << " of its volume lies outside the flow mesh of "
+                << runTime.path()
+                << " (more than outsideTolerance " << outsideTolerance
+                << " of " << mapDict.objectPath() << ")" << nl
+                << "    sheet mid-surface bounding box "
+                << boundBox(sheet.points()) << nl
+                << "    flow mesh bounding box         " << mesh.bounds()
+                << nl << "    (the sheet in mm, or the cases' positions"
+                << " not the same?)" << exit(FatalError);
+        }
     }
 
     // Sample the cells
@@ -377,8 +506,36 @@ int main(int argc, char *argv[])
     label nSheetCells = 0;
     formingSheetSearch::location loc;
 
+    // Progress: every 10 % of the cells for a large map, and at least
+    // every 5 s
+    const bool reportSteps = (nSamplesTotal >= 1e7);
+    clockTime clock;
+    label nextPercent = 10;
+    scalar lastReport = 0;
+    if (reportSteps)
+    {
+        Info<< nl << "Sampling " << mesh.nCells() << " cells with " << N
+            << "^3 samples each" << endl;
+    }
+
     forAll(cellPoints, celli)
     {
+        {
+            const scalar elapsed = clock.elapsedTime();
+            const label percent = label(100.0*celli/mesh.nCells());
+            if
+            (
+                (reportSteps && percent >= nextPercent)
+             || elapsed - lastReport >= 5
+            )
+            {
+                Info<< "    " << percent << " % of the cells, "
+                    << elapsed << " s" << endl;
+                nextPercent = (percent/10 + 1)*10;
+                lastReport = elapsed;
+            }
+        }
+
         boundBox bb(pts, cellPoints[celli], false);
         const vector span = bb.span();
 
@@ -481,11 +638,29 @@ int main(int argc, char *argv[])
         << (meltVolume - sheetVolume)/max(sheetVolume, VSMALL) << nl
         << endl;
 
-    Info<< "Writing fields at time " << runTime.timeName() << endl;
-    writeMapped(mesh, "alpha.melt", dimless, alpha);
+    if (!(meltVolume > 0))
+    {
+        FatalErrorInFunction
+            << "Sheet " << file << ": no melt mapped onto the flow mesh"
+            << " (sheet bounding box " << boundBox(sheet.points())
+            << ", mesh bounding box " << mesh.bounds() << ")"
+            << exit(FatalError);
+    }
+
+    // Every field made (and every existing field file read) before any is
+    // written: a failure leaves the case as it was
+    Info<< "Fields at time " << runTime.timeName() << endl;
+    autoPtr<volScalarField> alphaFld
+    (
+        mappedField(mesh, "alpha.melt", dimless, alpha)
+    );
+    autoPtr<volScalarField> TFld;
+    autoPtr<volScalarField> thetaFld;
+    autoPtr<volSymmTensorField> AFld;
+    autoPtr<volSymmTensorField> EFld;
     if (hasT)
     {
-        writeMapped(mesh, "T", dimTemperature, T);
+        TFld = mappedField(mesh, "T", dimTemperature, T);
     }
     else
     {
@@ -493,7 +668,7 @@ int main(int argc, char *argv[])
     }
     if (hasTheta)
     {
-        writeMapped(mesh, "theta", dimless, theta);
+        thetaFld = mappedField(mesh, "theta", dimless, theta);
     }
     else
     {
@@ -501,7 +676,7 @@ int main(int argc, char *argv[])
     }
     if (hasA)
     {
-        writeMapped(mesh, "A", dimless, A);
+        AFld = mappedField(mesh, "A", dimless, A);
     }
     else
     {
@@ -509,11 +684,25 @@ int main(int argc, char *argv[])
     }
     if (hasEmolten)
     {
-        writeMapped(mesh, "Emolten", dimless, Emolten);
+        EFld = mappedField(mesh, "Emolten", dimless, Emolten);
     }
     else
     {
         Info<< "    Emolten: not in the sheet, not written" << endl;
+    }
+
+    Info<< "Writing fields at time " << runTime.timeName() << endl;
+    alphaFld->write();
+    if (TFld.valid()) TFld->write();
+    if (thetaFld.valid()) thetaFld->write();
+    if (AFld.valid()) AFld->write();
+    if (EFld.valid()) EFld->write();
+
+    fileName copyFile;
+    if (args.readIfPresent("writeSheet", copyFile))
+    {
+        sheet.write(copyFile.expand());
+        Info<< "    sheet written to " << copyFile << endl;
     }
 
     Info<< nl << "End" << nl << endl;

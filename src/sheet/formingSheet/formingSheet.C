@@ -17,6 +17,9 @@ License
 
 #include "formingSheet.H"
 #include "error.H"
+#include "mathematicalConstants.H"
+
+#include <cmath>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -24,6 +27,59 @@ namespace Foam
 {
     defineTypeNameAndDebug(formingSheet, 0);
 }
+
+const Foam::scalar Foam::formingSheet::tensorTolerance = 1e-3;
+const Foam::scalar Foam::formingSheet::Tmin = 200;
+const Foam::scalar Foam::formingSheet::Tmax = 1000;
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- The first face whose value is not finite, or -1
+template<class Type>
+static label firstNotFinite(const Field<Type>& fld)
+{
+    forAll(fld, i)
+    {
+        for (direction d = 0; d < pTraits<Type>::nComponents; ++d)
+        {
+            if (!std::isfinite(component(fld[i], d)))
+            {
+                return i;
+            }
+        }
+    }
+    return -1;
+}
+
+
+//- The eigenvalues of a symmetric tensor, descending, by the trigonometric
+//  solution of the characteristic cubic (also for repeated eigenvalues,
+//  where Foam::eigenValues can fail)
+static vector symmEigenValues(const symmTensor& A)
+{
+    const scalar q = tr(A)/3;
+    const scalar p1 = sqr(A.xy()) + sqr(A.xz()) + sqr(A.yz());
+    const scalar p2 =
+        sqr(A.xx() - q) + sqr(A.yy() - q) + sqr(A.zz() - q) + 2*p1;
+    const scalar p = Foam::sqrt(p2/6);
+    if (p <= VSMALL)
+    {
+        return vector(q, q, q);
+    }
+    const symmTensor B((A - q*symmTensor::I)/p);
+    const scalar r = min(max(0.5*det(B), scalar(-1)), scalar(1));
+    const scalar phi = Foam::acos(r)/3;
+    const scalar e1 = q + 2*p*Foam::cos(phi);
+    const scalar e3 =
+        q + 2*p*Foam::cos(phi + constant::mathematical::twoPi/3);
+    return vector(e1, 3*q - e1 - e3, e3);
+}
+
+} // End namespace Foam
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -70,6 +126,55 @@ void Foam::formingSheet::check() const
             }
         }
     }
+    {
+        const label pointi = firstNotFinite(points_);
+        if (pointi >= 0)
+        {
+            label usedBy = -1;
+            forAll(faces_, facei)
+            {
+                if (faces_[facei].found(pointi))
+                {
+                    usedBy = facei;
+                    break;
+                }
+            }
+            FatalErrorInFunction
+                << "Sheet " << name_ << ": POINTS: point " << pointi
+                << " = " << points_[pointi] << " is not finite"
+                << " (used by face " << usedBy << ')'
+                << exit(FatalError);
+        }
+    }
+
+    auto checkFinite = [&](const char* name, const label facei)
+    {
+        if (facei >= 0)
+        {
+            FatalErrorInFunction
+                << "Sheet " << name_ << ": field " << name << " of face "
+                << facei << " is not finite (nan or inf)"
+                << exit(FatalError);
+        }
+    };
+    checkFinite("h", firstNotFinite(h_));
+    checkFinite("T", firstNotFinite(T_));
+    checkFinite("theta", firstNotFinite(theta_));
+    checkFinite("X", firstNotFinite(X_));
+    checkFinite("A", firstNotFinite(A_));
+    checkFinite("Emolten", firstNotFinite(Emolten_));
+    forAll(Tlayers_, layeri)
+    {
+        const label facei = firstNotFinite(Tlayers_[layeri]);
+        if (facei >= 0)
+        {
+            FatalErrorInFunction
+                << "Sheet " << name_ << ": field Tlayers (layer " << layeri
+                << ") of face " << facei << " is not finite (nan or inf)"
+                << exit(FatalError);
+        }
+    }
+
     if (h_.size() != faces_.size())
     {
         FatalErrorInFunction
@@ -85,6 +190,82 @@ void Foam::formingSheet::check() const
                 << "Sheet " << name_ << ": thickness h = " << h_[facei]
                 << " of face " << facei << " is not positive"
                 << exit(FatalError);
+        }
+    }
+}
+
+
+void Foam::formingSheet::checkRanges() const
+{
+    auto checkT = [&](const scalarField& fld, const string& name)
+    {
+        forAll(fld, facei)
+        {
+            const scalar T = fld[facei];
+            if (T < Tmin)
+            {
+                FatalErrorInFunction
+                    << "Sheet " << name_ << ": " << name.c_str() << " = "
+                    << T << " K of face " << facei << " is below " << Tmin
+                    << " K: kelvin expected (a file in degrees Celsius?)"
+                    << exit(FatalError);
+            }
+            if (T > Tmax)
+            {
+                FatalErrorInFunction
+                    << "Sheet " << name_ << ": " << name.c_str() << " = "
+                    << T << " K of face " << facei << " is above " << Tmax
+                    << " K: not a polymer sheet temperature in kelvin"
+                    << exit(FatalError);
+            }
+        }
+    };
+    checkT(T_, "T");
+    forAll(Tlayers_, layeri)
+    {
+        checkT(Tlayers_[layeri], "Tlayers (layer " + Foam::name(layeri) + ")");
+    }
+
+    forAll(theta_, facei)
+    {
+        if (theta_[facei] < 0)
+        {
+            FatalErrorInFunction
+                << "Sheet " << name_ << ": theta = " << theta_[facei]
+                << " of face " << facei << " is negative (the Nakamura"
+                << " integral is >= 0)" << exit(FatalError);
+        }
+    }
+    forAll(X_, facei)
+    {
+        if (X_[facei] < 0 || X_[facei] > 1)
+        {
+            FatalErrorInFunction
+                << "Sheet " << name_ << ": X = " << X_[facei]
+                << " of face " << facei << " is outside [0, 1] (relative"
+                << " crystallinity)" << exit(FatalError);
+        }
+    }
+
+    forAll(A_, facei)
+    {
+        const symmTensor& A = A_[facei];
+        const scalar trA = tr(A);
+        if (mag(trA - 1) > tensorTolerance)
+        {
+            FatalErrorInFunction
+                << "Sheet " << name_ << ": fibre orientation A of face "
+                << facei << " has trace " << trA << " (1 expected within "
+                << tensorTolerance << "): A = " << A << exit(FatalError);
+        }
+        const vector lambda = symmEigenValues(A);
+        if (cmptMin(lambda) < -tensorTolerance)
+        {
+            FatalErrorInFunction
+                << "Sheet " << name_ << ": fibre orientation A of face "
+                << facei << " is not positive semi-definite: eigenvalues "
+                << lambda << " (>= -" << tensorTolerance << " expected):"
+                << " A = " << A << exit(FatalError);
         }
     }
 }

@@ -102,14 +102,32 @@ class formingSheet
         //- Check a per-face field has one value per face
         void checkSize(const word& name, const label size) const;
 
-        //- Stop unless the sheet has faces and a positive thickness
+        //- Stop unless the sheet has faces, finite points and fields and
+        //  a positive thickness
         void check() const;
+
+        //- Stop unless every field is in its physical range (read files):
+        //  theta >= 0, 0 <= X <= 1, T and Tlayers in [Tmin, Tmax], A
+        //  unit-trace and positive semi-definite within tensorTolerance
+        void checkRanges() const;
 
 
 public:
 
     //- Runtime type information
     ClassName("formingSheet");
+
+    // Static Data
+
+        //- Tolerance of the tensor checks of a read sheet: |tr(A) - 1|,
+        //  -(smallest eigenvalue of A), and the asymmetry of 9-component
+        //  tensors relative to max(1, |T|) (1e-3)
+        static const scalar tensorTolerance;
+
+        //- Plausible sheet temperatures of a read sheet [K] (200, 1000):
+        //  below 200 K is most likely a file in degrees Celsius
+        static const scalar Tmin;
+        static const scalar Tmax;
 
 
     // Constructors

@@ -26,12 +26,16 @@ Description
 #include "formingSheet.H"
 #include "IFstream.H"
 #include "OFstream.H"
+#include "OStringStream.H"
 #include "HashTable.H"
 #include "DynamicList.H"
 #include "TimePaths.H"
 #include "OSspecific.H"
 
+#include <cerrno>
+#include <cmath>
 #include <cstdlib>
+#include <climits>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -46,6 +50,12 @@ class vtkTokeniser
     label wordi_;
     bool blank_;
 
+    //- The number of the line last read (1 for the first)
+    label lineNo_;
+
+    //- The largest count the file can hold (two bytes a number)
+    label maxCount_;
+
     //- Read the next line into words_; false at end of file
     bool readLine()
     {
@@ -59,6 +69,8 @@ class vtkTokeniser
         {
             return false;
         }
+        ++lineNo_;
+        is_.lineNumber(lineNo_);
         words_.clear();
         wordi_ = 0;
         std::string::size_type pos = 0;
@@ -81,16 +93,60 @@ class vtkTokeniser
 
 public:
 
-    explicit vtkTokeniser(IFstream& is)
+    vtkTokeniser(IFstream& is, const off_t nBytes)
     :
         is_(is),
         wordi_(0),
-        blank_(false)
+        blank_(false),
+        lineNo_(0),
+        maxCount_(label(min(off_t(labelMax), max(nBytes/2, off_t(1)))))
     {}
+
+    //- Parse a number; false if w is not a number or not finite (nan,
+    //  inf, or out of the range of a double such as 1e999)
+    static bool parseScalar(const std::string& w, scalar& value)
+    {
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(w.c_str(), &end);
+        if (end == w.c_str() || *end != '\0' || !std::isfinite(v))
+        {
+            return false;
+        }
+        value = v;
+        return true;
+    }
+
+    //- Why w is not a usable number
+    static const char* whyNotScalar(const std::string& w)
+    {
+        char* end = nullptr;
+        const double v = std::strtod(w.c_str(), &end);
+        if (end == w.c_str() || *end != '\0')
+        {
+            return "is not a number";
+        }
+        if (std::isnan(v))
+        {
+            return "is not a number (nan)";
+        }
+        if (std::isinf(v))
+        {
+            return
+                "is not finite (inf, or beyond the range of a double,"
+                " about 1.8e308)";
+        }
+        return "is not a usable number";
+    }
 
     IFstream& stream()
     {
         return is_;
+    }
+
+    label maxCount() const
+    {
+        return maxCount_;
     }
 
     //- The next token; false at end of file
@@ -160,16 +216,33 @@ public:
         }
     }
 
-    scalar getScalar(const char* what)
+    //- The next token as a finite number; what and the index (-1: none)
+    //  and the number of components of the value name it in messages
+    scalar getScalar
+    (
+        const char* what,
+        const label index = -1,
+        const label nComponents = 1,
+        const char* item = "face"
+    )
     {
         const std::string w = get(what);
-        char* end = nullptr;
-        const double value = std::strtod(w.c_str(), &end);
-        if (end == w.c_str() || *end != '\0')
+        scalar value = 0;
+        if (!parseScalar(w, value))
         {
+            OStringStream where;
+            where << what;
+            if (index >= 0)
+            {
+                where << ", " << item << ' ' << index/nComponents;
+                if (nComponents > 1)
+                {
+                    where << " component " << index % nComponents;
+                }
+            }
             FatalIOErrorInFunction(is_)
-                << "Expected a number for " << what << ", found '"
-                << w.c_str() << "'" << exit(FatalIOError);
+                << where.str().c_str() << ": '" << w.c_str() << "' "
+                << whyNotScalar(w) << exit(FatalIOError);
         }
         return value;
     }
@@ -178,14 +251,35 @@ public:
     {
         const std::string w = get(what);
         char* end = nullptr;
+        errno = 0;
         const long value = std::strtol(w.c_str(), &end, 10);
-        if (end == w.c_str() || *end != '\0')
+        if
+        (
+            end == w.c_str() || *end != '\0' || errno == ERANGE
+         || value > long(labelMax) || value < -long(labelMax)
+        )
         {
             FatalIOErrorInFunction(is_)
                 << "Expected an integer for " << what << ", found '"
                 << w.c_str() << "'" << exit(FatalIOError);
         }
         return label(value);
+    }
+
+    //- A count of values (>= 0) that the file can hold at two bytes a
+    //  value: a wrong or corrupt count stops here, not in an allocation
+    label getCount(const char* what, const label perItem = 1)
+    {
+        const label n = getLabel(what);
+        if (n < 0 || (perItem > 0 && n > maxCount_/perItem))
+        {
+            FatalIOErrorInFunction(is_)
+                << "Impossible " << what << ' ' << n << ": "
+                << (n < 0 ? "negative" : "more values than the file holds")
+                << " (wrong count or truncated file)"
+                << exit(FatalIOError);
+        }
+        return n;
     }
 };
 
@@ -198,21 +292,32 @@ struct vtkArray
 };
 
 
-//- Read n*nComp numbers into an array
+//- Read n*nComp numbers into an array; a bad number stops naming the
+//  array, the face (or point) and the component
 static vtkArray readArray
 (
     vtkTokeniser& tok,
     const label nTuples,
     const label nComponents,
-    const char* what
+    const std::string& what,
+    const bool pointData
 )
 {
+    if (nComponents < 1 || nComponents > 1000)
+    {
+        FatalIOErrorInFunction(tok.stream())
+            << what.c_str() << " has " << nComponents
+            << " components (1 to 1000 expected)" << exit(FatalIOError);
+    }
     vtkArray arr;
     arr.nComponents = nComponents;
     arr.values.setSize(nTuples*nComponents);
     forAll(arr.values, i)
     {
-        arr.values[i] = tok.getScalar(what);
+        arr.values[i] = tok.getScalar
+        (
+            what.c_str(), i, nComponents, pointData ? "point" : "face"
+        );
     }
     return arr;
 }
@@ -265,6 +370,16 @@ static symmTensorField toSymmTensor
                 v[9*i + 3], v[9*i + 4], v[9*i + 5],
                 v[9*i + 6], v[9*i + 7], v[9*i + 8]
             );
+            const scalar skew = cmptMax(cmptMag(t - t.T()));
+            if (skew > formingSheet::tensorTolerance*max(scalar(1), mag(t)))
+            {
+                FatalErrorInFunction
+                    << "Sheet " << file << ": CELL_DATA array " << name
+                    << " of face " << i << " is not symmetric: "
+                    << t << " (|T_ij - T_ji| up to " << skew
+                    << ", tolerance " << formingSheet::tensorTolerance
+                    << " x max(1, |T|))" << exit(FatalError);
+            }
             result[i] = symm(t);
         }
     }
@@ -295,7 +410,7 @@ void Foam::formingSheet::read(const fileName& file)
             << exit(FatalError);
     }
 
-    vtkTokeniser tok(is);
+    vtkTokeniser tok(is, Foam::fileSize(file));
 
     // Header: version line, title, ASCII, DATASET POLYDATA
     const std::string versionLine = tok.line("the version line");
@@ -336,9 +451,14 @@ void Foam::formingSheet::read(const fileName& file)
 
     enum sectionType { NONE, POINTDATA, CELLDATA };
     sectionType section = NONE;
+    auto sectionName = [](const sectionType t)
+    {
+        return std::string(t == POINTDATA ? "POINT_DATA" : "CELL_DATA");
+    };
     label nData = 0;
 
     std::string key;
+    scalar dummy = 0;
     while (tok.next(key))
     {
         if (key == "METADATA")
@@ -347,14 +467,15 @@ void Foam::formingSheet::read(const fileName& file)
         }
         else if (key == "POINTS")
         {
-            const label n = tok.getLabel("the number of POINTS");
+            const label n = tok.getCount("the number of POINTS", 3);
             tok.get("the POINTS data type");
             points_.setSize(n);
             forAll(points_, pointi)
             {
                 for (direction d = 0; d < 3; ++d)
                 {
-                    points_[pointi][d] = tok.getScalar("POINTS");
+                    points_[pointi][d] =
+                        tok.getScalar("POINTS", 3*pointi + d, 3, "point");
                 }
             }
         }
@@ -364,8 +485,8 @@ void Foam::formingSheet::read(const fileName& file)
          || key == "TRIANGLE_STRIPS"
         )
         {
-            const label a = tok.getLabel("the cell count");
-            const label b = tok.getLabel("the cell list size");
+            const label a = tok.getCount("the cell count");
+            const label b = tok.getCount("the cell list size");
             const label nCells = (v5 ? max(a - 1, label(0)) : a);
 
             if (key != "POLYGONS" && nCells > 0)
@@ -444,12 +565,19 @@ void Foam::formingSheet::read(const fileName& file)
                     }
                     nRead += nPts + 1;
                 }
+                if (nRead != b)
+                {
+                    FatalIOErrorInFunction(is)
+                        << key.c_str() << ' ' << a << ' ' << b
+                        << ": the polygons hold " << nRead
+                        << " values, not " << b << exit(FatalIOError);
+                }
             }
         }
         else if (key == "POINT_DATA")
         {
             section = POINTDATA;
-            nData = tok.getLabel("the number of POINT_DATA");
+            nData = tok.getCount("the number of POINT_DATA");
             WarningInFunction
                 << "Sheet " << file << ": POINT_DATA ignored (the sheet"
                 << " fields are CELL_DATA; scripts/sheetImport averages"
@@ -458,7 +586,7 @@ void Foam::formingSheet::read(const fileName& file)
         else if (key == "CELL_DATA")
         {
             section = CELLDATA;
-            nData = tok.getLabel("the number of CELL_DATA");
+            nData = tok.getCount("the number of CELL_DATA");
             if (nData != faces_.size())
             {
                 FatalIOErrorInFunction(is)
@@ -466,10 +594,11 @@ void Foam::formingSheet::read(const fileName& file)
                     << faces_.size() << " POLYGONS" << exit(FatalIOError);
             }
         }
-        else if (section == NONE)
+        else if (section == NONE || vtkTokeniser::parseScalar(key, dummy))
         {
             FatalIOErrorInFunction(is)
-                << "Unexpected '" << key.c_str() << "'"
+                << "Unexpected '" << key.c_str() << "' where a keyword is"
+                << " expected (more values than the count before says?)"
                 << exit(FatalIOError);
         }
         else
@@ -488,6 +617,13 @@ void Foam::formingSheet::read(const fileName& file)
                 if (w != "LOOKUP_TABLE")
                 {
                     nComp = std::atol(w.c_str());
+                    if (nComp < 1 || nComp > 4)
+                    {
+                        FatalIOErrorInFunction(is)
+                            << "SCALARS " << names.last() << ": '"
+                            << w.c_str() << "' components (1 to 4)"
+                            << exit(FatalIOError);
+                    }
                     w = tok.get("LOOKUP_TABLE");
                 }
                 if (w != "LOOKUP_TABLE")
@@ -518,7 +654,7 @@ void Foam::formingSheet::read(const fileName& file)
             else if (key == "FIELD")
             {
                 tok.get("the FIELD name");
-                const label nArrays = tok.getLabel("the FIELD array count");
+                const label nArrays = tok.getCount("the FIELD array count");
                 for (label arrayi = 0; arrayi < nArrays; ++arrayi)
                 {
                     std::string name = tok.get("a FIELD array name");
@@ -528,8 +664,8 @@ void Foam::formingSheet::read(const fileName& file)
                         name = tok.get("a FIELD array name");
                     }
                     const word arrayName(word::validate(name));
-                    const label nComp = tok.getLabel("components");
-                    const label nTuples = tok.getLabel("tuples");
+                    const label nComp = tok.getCount("components");
+                    const label nTuples = tok.getCount("tuples");
                     tok.get("the FIELD array data type");
                     if (nTuples != nData)
                     {
@@ -538,8 +674,19 @@ void Foam::formingSheet::read(const fileName& file)
                             << nTuples << " tuples, expected " << nData
                             << exit(FatalIOError);
                     }
-                    vtkArray arr =
-                        readArray(tok, nTuples, nComp, "a FIELD array");
+                    if (nComp > 0 && nTuples > tok.maxCount()/nComp)
+                    {
+                        FatalIOErrorInFunction(is)
+                            << "FIELD array " << arrayName << ": " << nComp
+                            << " x " << nTuples << " values are more than"
+                            << " the file holds" << exit(FatalIOError);
+                    }
+                    vtkArray arr = readArray
+                    (
+                        tok, nTuples, nComp,
+                        sectionName(section) + " array " + arrayName,
+                        section == POINTDATA
+                    );
                     if (section == CELLDATA)
                     {
                         arrays.set(arrayName, arr);
@@ -554,7 +701,12 @@ void Foam::formingSheet::read(const fileName& file)
                     << "'" << exit(FatalIOError);
             }
 
-            vtkArray arr = readArray(tok, nData, nComps[0], "an array");
+            vtkArray arr = readArray
+            (
+                tok, nData, nComps[0],
+                sectionName(section) + " array " + names[0],
+                section == POINTDATA
+            );
             if (section == CELLDATA)
             {
                 arrays.set(names[0], arr);
@@ -618,6 +770,7 @@ void Foam::formingSheet::read(const fileName& file)
     }
 
     check();
+    checkRanges();
 }
 
 
