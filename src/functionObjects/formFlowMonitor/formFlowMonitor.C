@@ -105,6 +105,7 @@ Foam::functionObjects::formFlowMonitor::formFlowMonitor
     fvMeshFunctionObject(name, runTime, dict),
     // postProcessing/<name>/<startTime>/<name>.dat, as the solvers wrote
     writeFile(mesh_, name, name, true),
+    dict_(dict),
     columns_(columns),
     values_(columns.size(), Zero),
     lastTime_(runTime.value())

@@ -71,6 +71,9 @@ class formFlowMonitor
 {
     // Private Data
 
+        //- The functionObject's dictionary, for the location of errors
+        const dictionary dict_;
+
         //- Names of the columns after time
         const wordList columns_;
 
@@ -86,7 +89,9 @@ protected:
     // Protected Member Functions
 
         //- The object of the registry that the monitor needs; stops with a
-        //  FatalError naming the monitor, the object and why it is missing
+        //  FatalIOError naming the monitor, the object and who provides it
+        //  (an IOerror: the functionObjectList downgrades a FatalError of
+        //  a constructor to a warning and runs on without the monitor)
         template<class Type>
         const Type& lookupRequired
         (

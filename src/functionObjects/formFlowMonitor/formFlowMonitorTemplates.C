@@ -22,11 +22,11 @@ const Type& Foam::functionObjects::formFlowMonitor::lookupRequired
 
     if (!ptr)
     {
-        FatalErrorInFunction
+        FatalIOErrorInFunction(dict_)
             << "functionObject " << name() << " (" << type() << "): no "
             << Type::typeName << " " << objectName << " in the registry of "
             << mesh_.name() << " mesh: " << provider.c_str()
-            << exit(FatalError);
+            << exit(FatalIOError);
     }
 
     return *ptr;
