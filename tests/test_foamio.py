@@ -6,7 +6,8 @@ centres and volumes of a graded box) or those written.
 Scalar, vector, symmTensor and tensor fields (internal and boundary
 values), points, owner, neighbour and faces read in both formats (foamlib
 1.7.10 gives a binary faceCompactList as offsets and connectivity;
-read_list splits it into faces)."""
+read_list splits it into faces); so do the finite-area fields (area
+scalar and symmTensor) and moved points of a membraneFormingFoam run."""
 
 import numpy as np
 import pytest
@@ -16,6 +17,7 @@ from conftest import run_app, write_foam_dict
 
 from formflow.foamcase import (read_boundary, read_field, read_list,  # noqa: E402
                                set_entry, get_entry)
+from formflow.membraneReference import H0  # noqa: E402  (square_case's h0)
 
 BLOCKMESH = """
 vertices ((0 0 0) (3 0 0) (3 2 0) (0 2 0) (0 0 1) (3 0 1) (3 2 1) (0 2 1));
@@ -180,3 +182,53 @@ b { c 2; d { c 3; e (1 2 3); } }
         set_entry(path, "c", 1)                 # not top-level
     with pytest.raises(LookupError, match="no entry z in"):
         set_entry(path, "z", 1, nested=True)
+
+
+# ---------------------------------------------------------------------------
+# Finite-area fields of membraneFormingFoam, written ascii and binary
+# ---------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def area_cases(tmp_path_factory, foam_env):
+    """The fibre-orientation square of test_membrane_inflation (equibiaxial
+    stretch 1.5 of a 6 x 6 clamped square to 0.3 s, Jeffery fibres) run
+    twice, written ascii and binary at 17 digits."""
+    from test_membrane_inflation import mesh_and_run, square_case
+    root = tmp_path_factory.mktemp("foamioArea")
+    card = ("fibreOrientation { model Jeffery; JefferyCoeffs { lambda 1; "
+            "CI 0; closure quadratic; } }\n")
+    cases = {}
+    for fmt in ("ascii", "binary"):
+        case = square_case(
+            root, fmt,
+            "clampedPatches (edges);\n"
+            "clampedStretch table ((0 1) (0.1 1.5) (0.3 1.5));\n"
+            "damping 200;\n"
+            "fibreOrientation { deltaT 1e-4; A0 (0.5 0 0.5 0 0 0.5); }\n",
+            card=card)
+        set_entry(case / "system" / "controlDict", "writeFormat", fmt)
+        set_entry(case / "system" / "controlDict", "writePrecision", 17)
+        mesh_and_run(foam_env, case)
+        cases[fmt] = case
+    return cases
+
+
+def test_area_fields_binary(area_cases):
+    """areaScalarField (h, sigma1), areaSymmTensorField (A) and the moved
+    points of the binary run read as those of the ascii run (the same
+    deterministic run: equal to 1e-15), and h is the closed form
+    h0/lambda^2 of the incompressible equibiaxial stretch (0.1 %, the
+    band of test_equibiaxial_square)."""
+    a, b = area_cases["ascii"], area_cases["binary"]
+    for name in ("h", "sigma1", "A"):
+        assert FoamFile(b / "0.3" / name).format == "binary", name
+        assert FoamFile(b / "0.3" / name).class_.startswith("area"), name
+        x, y = read_field(a, "0.3", name), read_field(b, "0.3", name)
+        assert x.shape == y.shape and len(x) == 36, (name, x.shape)
+        assert np.allclose(x, y, rtol=1e-15, atol=1e-300), name
+    assert read_field(b, "0.3", "A").shape == (36, 6)
+    assert np.allclose(read_field(b, "0.3", "h"), H0/1.5**2, rtol=1e-3)
+    pa = read_list(a / "0.3" / "polyMesh" / "points")
+    pb = read_list(b / "0.3" / "polyMesh" / "points")
+    assert pa.shape == pb.shape and pa.shape[1] == 3
+    assert np.allclose(pa, pb, rtol=1e-15, atol=1e-300)

@@ -52,6 +52,14 @@ startFrom %(start)s; startTime 0; stopAt endTime; endTime %(end)g;
 deltaT 1e-5; writeControl adjustableRunTime; writeInterval %(write)g;
 writeFormat ascii; writePrecision 17; timeFormat general; timePrecision 8;
 runTimeModifiable false;
+functions
+{
+    membrane
+    {
+        type membraneMonitor; libs ("libformFlowFunctionObjects.so");
+        writeControl timeStep; writeInterval 1;
+    }
+}
 """
 
 AREA_FIELD = """
@@ -173,7 +181,7 @@ def field_ranges(case, time=None):
     d = time_dirs(case)[-1] if time is None else pathlib.Path(case) / time
     ranges = {}
     for f in sorted(d.iterdir()):
-        if f.is_file() and "internalField" in f.read_text()[:5000]:
+        if f.is_file() and b"internalField" in f.read_bytes()[:5000]:
             v = read_area_field(f)
             assert np.all(np.isfinite(v)), "non-finite %s in %s" % (f.name,
                                                                    d)
