@@ -97,11 +97,12 @@ def test_reader_roundtrip(tmp_path):
                        atol=1e-9)
     assert np.allclose(back[-1].field("h"), sheets[-1].field("h"),
                        rtol=1e-6)
-    # The vtk module reads the same file (independent reader)
-    pytest.importorskip("vtk")
-    other = sr._readVtk(tmp_path/"VTK"/"finite-area"/"finiteArea_3.vtp")
-    assert np.allclose(other.points, back[-1].points, rtol=0, atol=0)
-    assert np.allclose(other.field("h"), back[-1].field("h"), rtol=0)
+    # (read with the vtk package) every cell array and the faces as written
+    for name in ("lambda1", "lambda2", "direction1"):
+        assert np.allclose(back[-1].field(name), sheets[-1].field(name),
+                           rtol=1e-6, atol=1e-7), name
+    assert [list(f) for f in back[-1].faces] == \
+        [list(f) for f in sheets[-1].faces]
 
 
 def test_bubble(tmp_path):

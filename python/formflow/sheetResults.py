@@ -18,7 +18,6 @@ import base64
 import json
 import pathlib
 import struct
-import xml.etree.ElementTree as ET
 
 import numpy as np
 
@@ -86,61 +85,20 @@ class Sheet:
 # ---------------------------------------------------------------------------
 # Reading
 
-def _decode(da, headerType):
-    fmt = da.get("format", "ascii")
-    dtype = np.dtype(_TYPES[da.get("type")])
-    ncomp = int(da.get("NumberOfComponents", "1"))
-    if fmt == "ascii":
-        data = np.array((da.text or "").split(), dtype=dtype)
-    elif fmt == "binary":
-        raw = base64.b64decode("".join((da.text or "").split()))
-        hsize = 8 if headerType == "UInt64" else 4
-        hcode = "<Q" if hsize == 8 else "<I"
-        nbytes = struct.unpack(hcode, raw[:hsize])[0]
-        data = np.frombuffer(raw[hsize:hsize + nbytes], dtype=dtype)
-    else:
-        raise NotImplementedError("DataArray format " + fmt)
-    return data.reshape(-1, ncomp) if ncomp > 1 else data
-
-
-def _readNumpy(path):
-    root = ET.parse(path).getroot()
-    if root.get("type") != "PolyData":
-        raise NotImplementedError("not a PolyData file")
-    if root.get("compressor"):
-        raise NotImplementedError("compressed file")
-    if root.find(".//AppendedData") is not None:
-        raise NotImplementedError("appended data")
-    ht = root.get("header_type", "UInt32")
-    piece = root.find("PolyData/Piece")
-    points = _decode(piece.find("Points/DataArray"), ht)
-    conn = off = None
-    for da in piece.find("Polys").findall("DataArray"):
-        if da.get("Name") == "connectivity":
-            conn = _decode(da, ht).astype(int)
-        elif da.get("Name") == "offsets":
-            off = _decode(da, ht).astype(int)
-    starts = np.concatenate([[0], off[:-1]])
-    faces = [conn[s:e] for s, e in zip(starts, off)]
-    cellData = {}
-    cd = piece.find("CellData")
-    if cd is not None:
-        for da in cd.findall("DataArray"):
-            cellData[da.get("Name")] = _decode(da, ht).astype(float)
-    return Sheet(points, faces, cellData)
-
-
 def _readVtk(path):
-    import vtk
-    from vtk.util.numpy_support import vtk_to_numpy
-    r = vtk.vtkXMLPolyDataReader()
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkIdList
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    r = vtkXMLPolyDataReader()
     r.SetFileName(str(path))
     r.Update()
     pd = r.GetOutput()
+    if pd is None or pd.GetPoints() is None:
+        raise ValueError("%s: no PolyData points read" % path)
     points = vtk_to_numpy(pd.GetPoints().GetData()).astype(float)
     polys = pd.GetPolys()
     faces = []
-    ids = vtk.vtkIdList()
+    ids = vtkIdList()
     polys.InitTraversal()
     while polys.GetNextCell(ids):
         faces.append([ids.GetId(i) for i in range(ids.GetNumberOfIds())])
@@ -153,11 +111,9 @@ def _readVtk(path):
 
 
 def readSheet(path, time=None):
-    """One .vtp file of the sheet."""
-    try:
-        sheet = _readNumpy(path)
-    except (NotImplementedError, AttributeError, TypeError):
-        sheet = _readVtk(path)
+    """One .vtp file of the sheet (foamToVTK's finite-area output, any
+    encoding), read with the vtk package."""
+    sheet = _readVtk(path)
     sheet.time = time
     return sheet
 
