@@ -512,7 +512,7 @@ def plotEnergy(case, title=None, name="energy", output=None):
     if np.any(m["contactWork"] != 0):
         ax.plot(t, m["contactWork"], "C4:", label="contact work")
     ax.set_ylabel("energy [J]")
-    ax.set_title("%s: energy balance of the sheet" % _title(case, title))
+    ax.set_title("%s:\nenergy balance of the sheet" % _title(case, title))
     ax.legend(loc="upper left", fontsize=9)
     ax.grid(True, alpha=0.3)
     res = (W - (U + K + D))/scale
