@@ -394,6 +394,13 @@ def read_sheet(path):
             narrays = count("the FIELD array count")
             for _ in range(narrays):
                 name = word("a FIELD array name")
+                try:
+                    float(name)
+                    fail("unexpected '%s' where the name of a FIELD array is"
+                         " expected (more values than the count before"
+                         " says?)" % name, pos - 1)
+                except ValueError:
+                    pass
                 ncomp = count("the components of %s" % name)
                 ntup = count("the tuples of %s" % name)
                 word("the data type of %s" % name)

@@ -64,6 +64,11 @@ SourceFiles
 #include "meshSearch.H"
 #include "boundBox.H"
 #include "clockTime.H"
+#include "IFstream.H"
+
+#include <cfenv>
+#include <cmath>
+#include <cstring>
 #include "triPointRef.H"
 #include "OStringStream.H"
 
@@ -154,6 +159,87 @@ static autoPtr<GeometricField<Type, fvPatchField, volMesh>> mappedField
 }
 
 
+//- Stop naming the file and line if a number of a dictionary file is
+//  beyond the range of a double (1e999): OpenFOAM's own tokeniser would
+//  turn its FE_OVERFLOW into a sigFpe crash.  The traps are held while
+//  the numbers are parsed.
+static void checkNumberRange(const fileName& file)
+{
+    if (!isFile(file))
+    {
+        return;
+    }
+    IFstream is(file);
+    std::string line;
+    label lineNo = 0;
+    while (is.good())
+    {
+        is.getLine(line);
+        ++lineNo;
+        std::string::size_type pos = 0;
+        while
+        (
+            (pos = line.find_first_of("0123456789", pos))
+         != std::string::npos
+        )
+        {
+            std::string::size_type start = pos;
+            while (start > 0 && std::strchr("+-.", line[start - 1]))
+            {
+                --start;
+            }
+            const char* begin = line.c_str() + start;
+            char* end = nullptr;
+            std::fenv_t env;
+            std::feholdexcept(&env);
+            const double v = std::strtod(begin, &end);
+            std::feclearexcept(FE_ALL_EXCEPT);
+            std::fesetenv(&env);
+            if (end > begin && !std::isfinite(v))
+            {
+                FatalErrorInFunction
+                    << "File " << file << ", line " << lineNo << ": '"
+                    << std::string(begin, end - begin).c_str()
+                    << "' is beyond the range of a double (about 1.8e308)"
+                    << exit(FatalError);
+            }
+            pos = (end > line.c_str() + pos ? end - line.c_str() : pos + 1);
+        }
+    }
+}
+
+
+//- The number of a command-line option; stops naming the option unless
+//  it is a finite number (an integer if integral)
+static scalar optionNumber
+(
+    const argList& args,
+    const word& option,
+    const bool integral
+)
+{
+    const std::string& w = args[option];
+    char* end = nullptr;
+    std::fenv_t env;
+    std::feholdexcept(&env);
+    const double v = std::strtod(w.c_str(), &end);
+    std::feclearexcept(FE_ALL_EXCEPT);
+    std::fesetenv(&env);
+    if
+    (
+        end == w.c_str() || *end != '\0' || !std::isfinite(v)
+     || (integral && (v != std::floor(v) || mag(v) > labelMax))
+    )
+    {
+        FatalErrorInFunction
+            << "-" << option.c_str() << " '" << w.c_str() << "' is not "
+            << (integral ? "a usable integer" : "a finite number")
+            << exit(FatalError);
+    }
+    return v;
+}
+
+
 //- The times of a list as names, the first and last ten of a long list
 static string timeNames(const instantList& times)
 {
@@ -212,7 +298,7 @@ static fileName sheetFile(const argList& args)
         }
         // The time that has a sheet file, to within the printed digits of
         // a time name (relative timeTolerance)
-        const scalar t = args.get<scalar>("sourceTime");
+        const scalar t = optionNumber(args, "sourceTime", false);
         timei = -1;
         forAll(times, i)
         {
@@ -291,6 +377,7 @@ int main(int argc, char *argv[])
     IOstream::defaultPrecision(max(IOstream::defaultPrecision(), 15u));
 
     // Settings
+    checkNumberRange(runTime.path()/runTime.system()/"mapFormingToFlowDict");
     IOdictionary mapDict
     (
         IOobject
@@ -315,8 +402,9 @@ int main(int argc, char *argv[])
           + " (N^3 samples per cell)"
         );
     }
-    if (args.readIfPresent("subdivision", N))
+    if (args.found("subdivision"))
     {
+        N = label(optionNumber(args, "subdivision", true));
         Info<< "    subdivision " << N << " (command line)" << endl;
         if (N < 1 || N > maxSubdivision)
         {
@@ -337,8 +425,9 @@ int main(int argc, char *argv[])
             << "subdivision " << N << " on " << mesh.nCells()
             << " cells is " << nSamplesTotal << " samples, more than"
             << " maxSamples " << maxSamples << " of " << mapDict.objectPath()
-            << " (about 1e6 samples a second): use a smaller subdivision"
-            << " or raise maxSamples" << exit(FatalError);
+            << " (about half an hour on one core at the measured 5e5 to"
+            << " 1e6 samples a second): use a smaller subdivision or raise"
+            << " maxSamples" << exit(FatalError);
     }
     const scalar outsideTolerance =
         formFlow::readBoundedCoeff(mapDict, "outsideTolerance", 0, 1, 1e-3);

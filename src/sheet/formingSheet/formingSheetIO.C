@@ -33,6 +33,7 @@ Description
 #include "OSspecific.H"
 
 #include <cerrno>
+#include <cfenv>
 #include <cmath>
 #include <cstdlib>
 #include <climits>
@@ -41,6 +42,20 @@ Description
 
 namespace Foam
 {
+
+//- strtod with the floating-point traps held: a number beyond the range of
+//  a double (1e999) raises FE_OVERFLOW, which sigFpe would turn into a
+//  crash; it returns inf here, and the caller stops with a message
+static double strtodHeld(const char* str, char** end)
+{
+    std::fenv_t env;
+    std::feholdexcept(&env);
+    const double v = std::strtod(str, end);
+    std::feclearexcept(FE_ALL_EXCEPT);
+    std::fesetenv(&env);
+    return v;
+}
+
 
 //- Streaming whitespace tokeniser of a legacy VTK file
 class vtkTokeniser
@@ -108,7 +123,7 @@ public:
     {
         char* end = nullptr;
         errno = 0;
-        const double v = std::strtod(w.c_str(), &end);
+        const double v = strtodHeld(w.c_str(), &end);
         if (end == w.c_str() || *end != '\0' || !std::isfinite(v))
         {
             return false;
@@ -121,7 +136,7 @@ public:
     static const char* whyNotScalar(const std::string& w)
     {
         char* end = nullptr;
-        const double v = std::strtod(w.c_str(), &end);
+        const double v = strtodHeld(w.c_str(), &end);
         if (end == w.c_str() || *end != '\0')
         {
             return "is not a number";
@@ -554,8 +569,10 @@ void Foam::formingSheet::read(const fileName& file)
                     if (nPts < 0 || nRead + nPts + 1 > b)
                     {
                         FatalIOErrorInFunction(is)
-                            << "Bad size " << nPts << " of polygon "
-                            << facei << exit(FatalIOError);
+                            << key.c_str() << ' ' << a << ' ' << b
+                            << ": polygon " << facei << " of size " << nPts
+                            << " runs past the list size " << b
+                            << exit(FatalIOError);
                     }
                     face& f = faces_[facei];
                     f.setSize(nPts);
@@ -662,6 +679,14 @@ void Foam::formingSheet::read(const fileName& file)
                     {
                         tok.skipMetadata();
                         name = tok.get("a FIELD array name");
+                    }
+                    if (vtkTokeniser::parseScalar(name, dummy))
+                    {
+                        FatalIOErrorInFunction(is)
+                            << "Unexpected '" << name.c_str() << "' where"
+                            << " the name of FIELD array " << arrayi
+                            << " is expected (more values than the count"
+                            << " before says?)" << exit(FatalIOError);
                     }
                     const word arrayName(word::validate(name));
                     const label nComp = tok.getCount("components");
