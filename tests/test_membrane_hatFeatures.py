@@ -72,6 +72,14 @@ startFrom startTime; startTime 0; stopAt endTime; endTime %s;
 deltaT 1e-5; writeControl adjustableRunTime; writeInterval %s;
 writeFormat ascii; writePrecision 14; timeFormat general; timePrecision 6;
 runTimeModifiable false;
+functions
+{
+    membrane
+    {
+        type membraneMonitor; libs ("libformFlowFunctionObjects.so");
+        writeControl timeStep; writeInterval %d;
+    }
+}
 """
 
 
@@ -102,15 +110,17 @@ def box_stl(name, x0, x1, y0, y1, z0, z1):
 
 
 def strip_case(tmp_path, name, membrane, z=0.0, end=0.3, write=0.1,
-               tools=None):
+               tools=None, monitor=1):
     """Strip of N x 1 faces, x in [-B, B], y in [-W/2, W/2], mid-surface
-    (the faMesh patch) at height z, thickness H0 below it."""
+    (the faMesh patch) at height z, thickness H0 below it; a line of
+    membrane.dat every monitor steps."""
     case = tmp_path / name
     (case / "system").mkdir(parents=True)
     for f in ["faSchemes", "faSolution", "fvSchemes", "fvSolution"]:
         (case / "system" / f).write_text(
             (TUTORIAL / "system" / f).read_text())
-    write_foam_dict(case / "system" / "controlDict", CONTROL % (end, write))
+    write_foam_dict(case / "system" / "controlDict",
+                    CONTROL % (end, write, monitor))
     write_foam_dict(case / "system" / "blockMeshDict", STRIP_BLOCKMESH % dict(
         x0=-B, x1=B, y0=-W / 2, y1=W / 2, zb=z - H0, zt=z, n=N))
     write_foam_dict(case / "constant" / "faMesh" / "faMeshDefinition",
@@ -160,8 +170,8 @@ def test_plane_strain_strip_inflation(tmp_path, foam_env):
         "clampedPatches (ends);\n"
         "planeStrainDirection (0 1 0);\n"
         "pressure table ((0 0) (0.4 %.9g) (0.6 %.9g));\n"
-        "damping 150;\nmonitorInterval 50;\n" % (P, P),
-        end=0.6, write=0.6)
+        "damping 150;\n" % (P, P),
+        end=0.6, write=0.6, monitor=50)
     log = mesh_and_run(foam_env, case)
     assert "planeStrainDirection (0 1 0)" in log
     assert "contactOffset none (default)" in log
@@ -196,10 +206,10 @@ def test_drop_on_tool_half_thickness(tmp_path, foam_env):
         tmp_path, "drop",
         "planeStrainDirection (0 1 0);\n"
         "contactOffset halfThickness;\n"
-        "gravity (0 0 -9.81);\ndamping 100;\nmonitorInterval 50;\n"
+        "gravity (0 0 -9.81);\ndamping 100;\n"
         "tools { lower { file lower.stl; contactLaw Coulomb; mu 0.3;"
         " searchDistance 0.01; } }\n",
-        z=0.5 * H0 + 0.001, end=0.1, write=0.1,
+        z=0.5 * H0 + 0.001, end=0.1, write=0.1, monitor=50,
         tools={"lower.stl": LOWER})
     log = mesh_and_run(foam_env, case)
     assert "Clamped nodes: 0 of" in log
@@ -228,7 +238,7 @@ def test_squeeze_between_tools(tmp_path, foam_env):
         tmp_path, "squeeze",
         "planeStrainDirection (0 1 0);\n"
         "contactOffset halfThickness;\n"
-        "gravity (0 0 -9.81);\ndamping 100;\nmonitorInterval 50;\n"
+        "gravity (0 0 -9.81);\ndamping 100;\n"
         "tools\n{\n"
         "    lower { file lower.stl; contactLaw frictionless;"
         " searchDistance 0.01; }\n"
@@ -237,7 +247,7 @@ def test_squeeze_between_tools(tmp_path, foam_env):
         "        displacement table ((0 (0 0 0)) (0.02 (0 0 0))"
         " (0.08 (0 0 %g)) (0.1 (0 0 %g))); }\n"
         "}\n" % (gap1 - gap0, gap1 - gap0),
-        z=0.5 * H0, end=0.1, write=0.1,
+        z=0.5 * H0, end=0.1, write=0.1, monitor=50,
         tools={"lower.stl": LOWER, "upper.stl": upper})
     log = mesh_and_run(foam_env, case)
     assert "squeezed between two tools closer than their thickness" in log

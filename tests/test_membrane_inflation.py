@@ -405,6 +405,14 @@ startFrom startTime; startTime 0; stopAt endTime; endTime %s;
 deltaT 1e-5; writeControl adjustableRunTime; writeInterval %s;
 writeFormat ascii; writePrecision 12; timeFormat general; timePrecision 6;
 runTimeModifiable false;
+functions
+{
+    membrane
+    {
+        type membraneMonitor; libs ("libformFlowFunctionObjects.so");
+        writeControl timeStep; writeInterval 1;
+    }
+}
 """
 
 LAWS = {

@@ -10,6 +10,7 @@ import shutil
 
 import numpy as np
 import pytest
+from foamlib import FoamFile
 
 from conftest import REPO, run_app
 from formflow.foamcase import read_internal, set_entry  # noqa: E402
@@ -28,6 +29,8 @@ def run_case(tmp_path, foam_env, name, thermal):
         props = case / "constant" / "squeezeFlowProperties"
         for key in ("thermal", "crystallisation", "fibreOrientation"):
             set_entry(props, key, "off")
+        # the energy monitor needs thermal on
+        del FoamFile(case / "system" / "controlDict")["functions", "energy"]
     run_app(foam_env, ["blockMesh"], case)
     run_app(foam_env, ["setFields"], case)
     proc = run_app(foam_env, ["squeezeFlowFoam"], case)

@@ -114,6 +114,9 @@ def default_run(tmp_path_factory, foam_env):
     """The tutorial on its default mesh, serial."""
     tmp_path = tmp_path_factory.mktemp("stefanPlanar")
     case = prepare(tmp_path, foam_env)
+    # the log of every step (test_alpha_bounded reads the alpha range)
+    set_entry(case / "constant" / "squeezeFlowProperties", "verbose", "on",
+              add=True)
     proc = run_app(foam_env, ["squeezeFlowFoam"], case)
     return case, proc.stdout
 

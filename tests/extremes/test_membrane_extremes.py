@@ -11,6 +11,7 @@ import re
 
 import numpy as np
 import pytest
+from foamlib import FoamFile
 
 from .membraneCases import (
     H0, assert_clean_end, cell, field_ranges, mesh, note, read_monitor,
@@ -182,7 +183,8 @@ def test_time_step_factor(tmp_path, foam_env, request, factor):
                          end=0.3)
     props = case / "constant" / "membraneProperties"
     set_entry(props, "deltaTFactor", factor)
-    set_entry(props, "monitorInterval", 1)
+    FoamFile(case / "system" / "controlDict")[
+        "functions", "membrane", "writeInterval"] = 1
     set_entry(case / "system" / "controlDict", "writeInterval", 0.3)
     mesh(foam_env, case)
     code, log = solve(foam_env, case, timeout=900)
