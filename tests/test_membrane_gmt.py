@@ -19,7 +19,7 @@ from conftest import REPO
 from foamlib import FoamFile
 
 from formflow import sheetio
-from formflow.foamcase import entry_text, read_internal
+from formflow.foamcase import entry_text, get_entry, read_internal, set_entry
 from test_membrane_inflation import (
     CROSS_WLF, H0, read_area_scalar, read_faces, read_labels, read_points,
     mesh_and_run, polygon_area, square_case,
@@ -54,6 +54,13 @@ def tait_v(p, T, c):
         B = c["b3s"] * np.exp(-c["b4s"] * dT)
         vt = c["b7"] * np.exp(c["b8"] * dT - c["b9"] * p)
     return v0 * (1 - c["C"] * np.log(1 + p / B)) + vt
+
+
+def set_T(props, T):
+    """The sheet temperature entry T of membraneProperties (square_case
+    writes 433.15) set to T."""
+    assert get_entry(props, "T") == 433.15
+    set_entry(props, "T", T)
 
 
 def equibiaxial_E(lam):
@@ -95,7 +102,7 @@ def test_thickness_equation_of_state(tmp_path, foam_env, Tair):
                      "boundaryField { edges { type zeroGradient; } }\n"
                      % T0})
     mp = case / "constant" / "membraneProperties"
-    mp.write_text(mp.read_text().replace("T 433.15;", "T %g;" % T0))
+    set_T(mp, T0)
     (case / "constant" / "materialProperties").write_text(
         (case / "constant" / "materialProperties").read_text().split(
             "equationOfState")[0] + card)
@@ -157,7 +164,7 @@ def test_thickness_incompressible_switch(tmp_path, foam_env):
                      "boundaryField { edges { type zeroGradient; } }\n"
                      % T0})
     mp = case / "constant" / "membraneProperties"
-    mp.write_text(mp.read_text().replace("T 433.15;", "T %g;" % T0))
+    set_T(mp, T0)
     mat = case / "constant" / "materialProperties"
     text = mat.read_text()
     mat.write_text(text.split("equationOfState")[0] + card
@@ -203,8 +210,8 @@ def test_molten_strain_frozen_at_onset(tmp_path, foam_env):
     case, rate, lam = crystallising_blend_case(tmp_path, "frozen", Kmax, n)
     # all the nodes follow the edge: homogeneous, as in the test above
     mem = case / "constant" / "membraneProperties"
-    mem.write_text(mem.read_text().replace(
-        "clampedPatches (edges);", "clampedPatches (edges sheet);"))
+    assert list(get_entry(mem, "clampedPatches")) == ["edges"]
+    set_entry(mem, "clampedPatches", "(edges sheet)")
     log = mesh_and_run(foam_env, case)
     assert "model blend" in log
     tOn = (-np.log(1 - 0.01))**(1 / n) / Kmax
@@ -258,7 +265,7 @@ def test_blend_solid_state_plane_stress(tmp_path, foam_env):
                      "internalField uniform 533.15;\n"
                      "boundaryField { edges { type zeroGradient; } }\n"})
     mp = case / "constant" / "membraneProperties"
-    mp.write_text(mp.read_text().replace("T 433.15;", "T 533.15;"))
+    set_T(mp, 533.15)
     log = mesh_and_run(foam_env, case)
     assert "Selecting solidState model StVenantKirchhoff" in log
     assert "solidLaw solidState" in log
@@ -326,7 +333,7 @@ def test_restart_blend_eos_exact(tmp_path, foam_env):
                          "internalField uniform 533.15;\n"
                          "boundaryField { edges { type zeroGradient; } }\n"})
         mp = case / "constant" / "membraneProperties"
-        mp.write_text(mp.read_text().replace("T 433.15;", "T 533.15;"))
+        set_T(mp, 533.15)
         mat = case / "constant" / "materialProperties"
         mat.write_text(mat.read_text().split("equationOfState")[0] + card)
         return case
@@ -336,11 +343,11 @@ def test_restart_blend_eos_exact(tmp_path, foam_env):
     assert "thickness equationOfState (default)" in log
     part = make("part")
     cd = part / "system" / "controlDict"
-    text = cd.read_text()
-    cd.write_text(text.replace("endTime 0.06;", "endTime 0.03;"))
+    assert get_entry(cd, "endTime") == 0.06
+    set_entry(cd, "endTime", 0.03)
     mesh_and_run(foam_env, part)
-    cd.write_text(text.replace("startFrom startTime;",
-                               "startFrom latestTime;"))
+    set_entry(cd, "endTime", 0.06)
+    set_entry(cd, "startFrom", "latestTime")
     proc = run_app(foam_env, ["membraneFormingFoam"], part)
     assert "Restart at time 0.03" in proc.stdout
     n = 36

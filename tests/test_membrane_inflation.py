@@ -21,7 +21,7 @@ import sys
 
 import numpy as np
 import pytest
-from foamlib import FoamFile
+from foamlib import FoamFieldFile, FoamFile
 from scipy.interpolate import CubicSpline
 from scipy.optimize import brentq
 
@@ -544,9 +544,9 @@ def viscous_stretch_case(tmp_path, name, model, extra="", card_extra="",
         "sheetModel %s;\n"
         "clampedStretch table (%s);\n%s" % (model, table, extra),
         end=0.2, write=0.2, card=card, rho=1800, fields=fields)
-    s = (case / "constant" / "membraneProperties").read_text()
-    (case / "constant" / "membraneProperties").write_text(
-        s.replace("T 433.15;", "T 533.15;"))
+    props = case / "constant" / "membraneProperties"
+    assert get_entry(props, "T") == 433.15
+    set_entry(props, "T", 533.15)
     # the edge rate of the last table segment
     rate = (np.exp(ts[-1]) - np.exp(ts[-2])) / (ts[-1] - ts[-2]) \
         / np.exp(ts[-1])
@@ -810,7 +810,8 @@ def test_moving_plug_contact_laws(tmp_path, foam_env):
             % (law, mu, travel + 0.001, travel + 0.001),
             tools={"plug.stl": box_stl(zPlug0, 0.03, 0.02)})
         bmd = case / "system" / "blockMeshDict"
-        bmd.write_text(bmd.read_text().replace("n 6;", "n 10;"))
+        assert get_entry(bmd, "n") == 6
+        set_entry(bmd, "n", 10)
         log = mesh_and_run(foam_env, case)
         assert "contact law %s" % law in log
         t = last_time(case)
@@ -957,7 +958,8 @@ def test_in_plane_conduction_mode_decay(tmp_path, foam_env):
                      "boundaryField { edges { type zeroGradient; } }\n"
                      % T0})
     bmd = case / "system" / "blockMeshDict"
-    bmd.write_text(bmd.read_text().replace("n 6;", "n 10;"))
+    assert get_entry(bmd, "n") == 6
+    set_entry(bmd, "n", 10)
     run_app(foam_env, ["blockMesh"], case)
     run_app(foam_env, ["makeFaMesh"], case)
     labels = read_labels(case / "constant" / "faMesh" / "faceLabels")
@@ -966,11 +968,9 @@ def test_in_plane_conduction_mode_decay(tmp_path, foam_env):
     xc = np.array([pts[faces[f]].mean(axis=0)[0] for f in labels])
     mode = np.cos(np.pi * xc / L)
     Tinit = T0 + dT * mode
-    text = (case / "0" / "T").read_text().replace(
-        "internalField uniform %g;" % T0,
-        "internalField nonuniform List<scalar> %d(%s);"
-        % (len(Tinit), " ".join("%.12g" % v for v in Tinit)))
-    (case / "0" / "T").write_text(text)
+    Tfile = FoamFieldFile(case / "0" / "T")
+    assert Tfile.internal_field == T0
+    Tfile.internal_field = Tinit
     proc = run_app(foam_env, ["membraneFormingFoam"], case)
     assert "inPlaneConduction 1" in proc.stdout
     T = read_area_scalar(case / last_time(case) / "T", len(labels))

@@ -19,7 +19,7 @@ import sys
 
 import numpy as np
 import pytest
-from foamlib import FoamFile
+from foamlib import FoamFieldFile, FoamFile
 
 from conftest import REPO, assert_png, run_app, run_tutorial_variant
 from formflow.foamcase import read_field, set_entry  # noqa: E402  (python/formflow, via conftest)
@@ -271,8 +271,8 @@ def test_force_control(tmp_path, foam_env):
     """maxForce 5e4 N/m: the press switches to force control and holds it."""
     case = prepare(tmp_path, foam_env)
     press = case / "constant" / "pressProperties"
-    press.write_text(press.read_text().replace(
-        "pRef            1e5;", "pRef            1e5;\nmaxForce 5e4;"))
+    assert "maxForce" not in FoamFile(press)
+    set_entry(press, "maxForce", 5e4, add=True)
     set_entry(case / "system" / "controlDict", "endTime", "0.6")
     proc = run_app(foam_env, ["squeezeFlowFoam"], case)
     assert "switching to force control" in proc.stdout
@@ -311,10 +311,9 @@ def test_bad_no_vents(tmp_path, foam_env):
 
 def test_bad_closed_vent(tmp_path, foam_env):
     def edit(case):
-        p = case / "0" / "p"
-        p.write_text(p.read_text().replace(
-            "vent            { type fixedValue; value uniform 1e5; }",
-            "vent            { type zeroGradient; }"))
+        p = FoamFieldFile(case / "0" / "p")
+        assert p.boundary_field["vent"]["type"] == "fixedValue"
+        p.boundary_field["vent"] = {"type": "zeroGradient"}
     log = bad_case(tmp_path, foam_env, edit)
     assert "FOAM FATAL IO ERROR" in log
     assert "vents" in log and "does not fix the pressure" in log
