@@ -437,6 +437,22 @@ def test_bad_existing_field_writes_nothing(foam_env, pristine, tmp_path):
     assert "0/A" in msg and "volSymmTensorField" in msg, msg
 
 
+def test_success_writes_only_mapped_fields(foam_env, pristine, tmp_path):
+    """A map that succeeds changes the mapped fields of the start time and
+    nothing else of the case (the user's boundary conditions kept)."""
+    case = tmp_path / "ok"
+    shutil.copytree(pristine, case)
+    before = tree_hash(case)
+    run_app(foam_env, ["mapFormingToFlow", "-sheet",
+                       str(flat_sheet(tmp_path / "sheet.vtk"))], case,
+            log=str(tmp_path / "log.mapFormingToFlow"))
+    after = tree_hash(case)
+    changed = sorted(k for k in set(before) | set(after)
+                     if before.get(k) != after.get(k))
+    assert changed == ["0/A", "0/Emolten", "0/T", "0/alpha.melt"], changed
+    assert "someUserCondition" in (case / "0" / "T").read_text()
+
+
 def test_write_sheet_after_checks(foam_env, pristine, tmp_path):
     """-writeSheet writes nothing when the map fails (sheet outside)."""
     sheet = shifted_sheet(tmp_path / "out.vtk", 0.5)
@@ -533,7 +549,9 @@ def test_sheet_export_bad_file(foam_env, tmp_path):
 
 
 @pytest.mark.parametrize("name,text,expect", [
-    ("celsius", None, "kelvin expected"),
+    ("celsius", None, "celsius.vtk: T = 20 K of face 0 is below 200 K"),
+    ("nan_node.inp", "*NODE\n1, 0, 0, nan\n2, 1, 0, 0\n3, 0, 1, 0\n"
+     "*ELEMENT, TYPE=S3\n1, 1, 2, 3\n", "nan_node.inp: point 0"),
     ("garbage.vtk", "# vtk DataFile Version 4.2\nx\nASCII\nDATASET"
      " POLYDATA\nPOINTS 3 double\n0 0 0 1 0\n", "garbage.vtk"),
     ("notes.inp", "*HEADING\nno nodes here\n", "notes.inp"),

@@ -49,6 +49,15 @@ Description
     subCellCoverage off uses the plain point test (1 inside, 0 outside,
     fields at the sample).
 
+    Bad input stops, before any file is written, with an error naming the
+    file and the entry (README.md): a sheet value that is not finite or out
+    of range (formingSheet::read), a -sourceTime without a sheet file
+    (relative tolerance 1e-6; the times that have one are listed), a sheet
+    volume fraction outside the flow mesh above outsideTolerance (1e-3), a
+    subdivision above 100 or nCells*N^3 above maxSamples (1e9).  Every
+    mapped field is made before the first is written, so a failed map
+    leaves the case unchanged.
+
 SourceFiles
     mapFormingToFlow.C
 
