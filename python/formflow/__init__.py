@@ -1,5 +1,7 @@
-"""formFlowFoam's Python side: OpenFOAM cases and files (foamcase), the
-neutral sheet file (sheetio, sheetResults), tutorial geometry
+"""formFlowFoam's Python side: OpenFOAM cases and files (foamcase: fields,
+mesh lists and dictionaries through foamlib, ascii or binary), the
+neutral sheet file (sheetio: read_sheet, write_sheet, sheet_path), the
+sheet results of foamToVTK (sheetResults), tutorial geometry
 (hatGeometry, mouldGeometry), closed forms and references (stefanTheory,
 membraneReference, thermoformingTheory) and the studies and benchmarks of
 scripts/speedAccuracy and scripts/benchmark.
