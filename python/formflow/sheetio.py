@@ -107,6 +107,17 @@ def check_sheet(points, faces, data, name="sheet"):
     if bad is not None:
         raise ValueError("%s: point %d = %s is not finite"
                          % (name, bad, points[bad]))
+    for i, f in enumerate(faces):
+        p = points[list(f)]
+        edges = np.roll(p, -1, axis=0) - p
+        c = p.mean(axis=0)
+        area = 0.5*np.linalg.norm(np.cross(p - c, np.roll(p, -1, axis=0) - c)
+                                  .sum(axis=0))
+        if not area > 1e-12*max((edges**2).sum(axis=1).max(), 0) \
+                or not edges.any():
+            raise ValueError("%s: face %d %s is degenerate: area %g (its"
+                             " points coincide or are collinear)"
+                             % (name, i, [int(j) for j in f], area))
     if "h" not in data:
         raise ValueError("%s: no thickness h" % name)
     arrays = {}

@@ -153,6 +153,21 @@ def _nan_point(path):
     return edit_text(path, fun)
 
 
+def _degenerate_face(path):
+    """Face 0 (points 0 1 14 13) with 13 and 14 moved onto the line of 0
+    and 1: no area, no normal."""
+    flat_sheet(path)
+
+    def fun(lines):
+        i = lines.index([l for l in lines if l.startswith("POINTS")][0])
+        for p in (13, 14):
+            w = lines[i + 1 + p].split()
+            w[1] = lines[i + 1].split()[1]
+            lines[i + 1 + p] = " ".join(w)
+        return lines
+    return edit_text(path, fun)
+
+
 def _truncated(path):
     flat_sheet(path)
     lines = sheet_lines(path)
@@ -224,6 +239,8 @@ SHEETS = [
     ("Tlayers_hot", lambda p: flat_with(p, Tlayers=(1, [490, 505, 1500, 535,
                                                         550])),
      ["Tlayers (layer 2) = 1500 K", "face 1", "above 1000 K"]),
+    ("degenerate_face", _degenerate_face,
+     ["face 0 4(0 1 14 13) is degenerate", "collinear"]),
     ("truncated", _truncated, ["nexpected end of file", "line"]),
     ("too_many_points", _count("POINTS", lambda l: "POINTS 170 double"),
      ["POINTS", "'POLYGONS' is not a number"]),
@@ -520,13 +537,18 @@ def test_read_sheet_malformed(name, make, expect, tmp_path):
     ("Tlayers", [500, 500, 1200, 500, 500],
      "Tlayers = 1200 K of face 3 is above 1000 K"),
     ("Emolten", [0, math.nan, 0, 0, 0, 0], "Emolten of face 3 is not finite"),
+    ("points", None, r"face 0 \[0, 1, 14, 13\] is degenerate"),
 ])
 def test_check_sheet(field, value, expect, tmp_path):
     f = flat_with(tmp_path / "good.vtk", theta=(0, 0.5), X=(0, 0.5))
     points, faces, data = sheetio.read_sheet(f)
     sheetio.check_sheet(points, faces, data, "good.vtk")
-    data[field] = np.array(data[field], float)
-    data[field][3] = value
+    if field == "points":
+        points = np.array(points)
+        points[[13, 14], 1] = points[0, 1]
+    else:
+        data[field] = np.array(data[field], float)
+        data[field][3] = value
     with pytest.raises(ValueError, match="good.vtk: " + expect):
         sheetio.check_sheet(points, faces, data, "good.vtk")
 

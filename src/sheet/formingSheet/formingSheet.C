@@ -197,6 +197,29 @@ void Foam::formingSheet::check() const
 
 void Foam::formingSheet::checkRanges() const
 {
+    // Degenerate faces (no normal): points that coincide or are collinear
+    forAll(faces_, facei)
+    {
+        const face& f = faces_[facei];
+        const scalar a = f.mag(points_);
+        scalar lengthSqr = 0;
+        forAll(f, fp)
+        {
+            lengthSqr = max
+            (
+                lengthSqr,
+                magSqr(points_[f.nextLabel(fp)] - points_[f[fp]])
+            );
+        }
+        if (!(a > 1e-12*lengthSqr) || lengthSqr <= 0)
+        {
+            FatalErrorInFunction
+                << "Sheet " << name_ << ": face " << facei << " " << f
+                << " is degenerate: area " << a << " (its points coincide"
+                << " or are collinear)" << exit(FatalError);
+        }
+    }
+
     auto checkT = [&](const scalarField& fld, const string& name)
     {
         forAll(fld, facei)

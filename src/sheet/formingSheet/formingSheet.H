@@ -106,9 +106,10 @@ class formingSheet
         //  a positive thickness
         void check() const;
 
-        //- Stop unless every field is in its physical range (read files):
-        //  theta >= 0, 0 <= X <= 1, T and Tlayers in [Tmin, Tmax], A
-        //  unit-trace and positive semi-definite within tensorTolerance
+        //- Stop unless every face has an area (read files) and every
+        //  field is in its physical range: theta >= 0, 0 <= X <= 1, T and
+        //  Tlayers in [Tmin, Tmax], A unit-trace and positive
+        //  semi-definite within tensorTolerance
         void checkRanges() const;
 
 
