@@ -24,9 +24,9 @@ Description
     rate (wall seconds per simulated second), an exponential average over
     the last intervals between updates with the weight 1 - exp(-dWall/tau)
     of each interval, tau = min(averagingTime, a quarter of the wall time so
-    far): it follows the rate of the last minute (default) of wall time, so it does not under-read when the
-    time step shrinks during a run (an average since the start would), and
-    it forgets the start-up.  The wall time comes from a clock with
+    far): it follows the rate of the last minute (default) of wall time, so
+    it does not under-read when the time step shrinks during a run (an
+    average since the start would), and it forgets the start-up.  The wall time comes from a clock with
     sub-second resolution (Time's clock time has whole seconds).
 
 SourceFiles

@@ -152,7 +152,10 @@ Foam::functionObjects::energyBalance::energyBalance
 {
     // The field only the energy equation registers
     lookupRequired<volScalarField::Internal>("heatSource", thermalOn);
-    lookupRequired<press>(pressName_, "entry press");
+    lookupRequired<press>
+    (
+        pressName_, "the press of squeezeFlowFoam (entry press)"
+    );
 }
 
 

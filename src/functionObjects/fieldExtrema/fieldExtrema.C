@@ -104,9 +104,16 @@ Foam::functionObjects::fieldExtrema::fieldExtrema
     XName_(dict.getOrDefault<word>("X", "X")),
     AName_(dict.getOrDefault<word>("A", "A"))
 {
-    lookupRequired<volScalarField>(alphaName_, "entry alpha");
-    lookupRequired<volScalarField>(TName_, "entry T");
-    lookupRequired<volScalarField>(XName_, "entry X");
+    // Stop at the start, not at the first execution, when one is missing
+    lookupRequired<volScalarField>
+    (
+        alphaName_, "the melt volume fraction (entry alpha)"
+    );
+    lookupRequired<volScalarField>(TName_, "the temperature (entry T)");
+    lookupRequired<volScalarField>
+    (
+        XName_, "the crystallinity of squeezeFlowFoam (entry X)"
+    );
 }
 
 

@@ -98,10 +98,25 @@ Foam::functionObjects::meltMass::meltMass
     pressName_(dict.getOrDefault<word>("press", "pressProperties")),
     meltMassOut_(restartSum("meltMassOut"))
 {
-    lookupRequired<volScalarField>(alphaName_, "entry alpha");
-    lookupRequired<volScalarField>(rhoName_, "entry rho");
-    lookupRequired<surfaceScalarField>(alphaPhiName_, "entry alphaPhi");
-    lookupRequired<press>(pressName_, "entry press");
+    // Stop at the start, not at the first execution, when one is missing
+    lookupRequired<volScalarField>
+    (
+        alphaName_, "the melt volume fraction (entry alpha)"
+    );
+    lookupRequired<volScalarField>
+    (
+        rhoName_, "the melt density of squeezeFlowFoam (entry rho)"
+    );
+    lookupRequired<surfaceScalarField>
+    (
+        alphaPhiName_,
+        "the melt flux of the alpha equation of squeezeFlowFoam"
+        " (entry alphaPhi)"
+    );
+    lookupRequired<press>
+    (
+        pressName_, "the press of squeezeFlowFoam (entry press)"
+    );
 }
 
 
