@@ -142,6 +142,10 @@ bool Foam::functionObjects::formFlowMonitor::read(const dictionary& dict)
     fvMeshFunctionObject::read(dict);
     writeFile::read(dict);
 
+    // The values in the log only on request: the solvers' logs stay at one
+    // line per step
+    log = dict.getOrDefault<bool>("log", false);
+
     // More digits than the stock default (6): sums and balances are
     // compared to round-off in the tests
     writePrecision_ = dict.getOrDefault<label>("writePrecision", 12);
@@ -164,6 +168,17 @@ bool Foam::functionObjects::formFlowMonitor::execute()
 bool Foam::functionObjects::formFlowMonitor::write()
 {
     writeLine();
+
+    if (log)
+    {
+        Info<< name() << ":";
+        forAll(columns_, i)
+        {
+            Info<< "  " << columns_[i] << " = " << values_[i];
+        }
+        Info<< endl;
+    }
+
     return true;
 }
 

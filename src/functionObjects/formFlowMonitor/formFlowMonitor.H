@@ -38,6 +38,7 @@ Description
         Property       | Description                        | Default
         writePrecision | digits of the values               | 12
         writeToFile    | write the .dat file                | yes
+        log            | the values in the log at each write | no
     \endtable
 
 SourceFiles
