@@ -1,9 +1,12 @@
 // A run restarted from latestTime must not start from a time directory a
 // killed run left half written.  squeezeFlowFoam writes
 // uniform/squeezeFlowState (with writeComplete) after every other object of
-// a write time (writeSolverState.H); with startFrom latestTime, a latest
-// time directory other than the oldest (the initial conditions) that lacks
-// p, or lacks it while an earlier time holds one (a case written without
+// a write time (writeSolverState.H), the functionObjects their state
+// (uniform/functionObjects/functionObjectProperties, the monitor sums) at
+// the start of the next step; with startFrom latestTime, a latest time
+// directory other than the oldest (the initial conditions) that lacks p,
+// or the monitors' state while another time holds one, or lacks
+// squeezeFlowState while an earlier time holds one (a case written without
 // it, by an older squeezeFlowFoam, is not judged by it), is moved aside to
 // <time>.incomplete (not deleted), with a warning, until a complete one is
 // the latest.  Serial runs only: the processor directories of a
@@ -25,18 +28,27 @@ if (!Pstream::parRun())
     {
         instantList times(TimePaths::findTimes(casePath));
 
-        // Does the case hold the solver state at all?
+        // Does the case hold the solver state, the monitors' state at all?
+        const fileName foState
+        (
+            fileName("uniform")/"functionObjects"/"functionObjectProperties"
+        );
         bool stateWritten = false;
+        bool foStateWritten = false;
         for (const instant& t : times)
         {
             stateWritten = stateWritten
              || isFile(casePath/t.name()/"uniform"/"squeezeFlowState");
+            foStateWritten =
+                foStateWritten || isFile(casePath/t.name()/foState);
         }
 
         const auto complete = [&](const fileName& dir)
         {
             const fileName stateFile(dir/"uniform"/"squeezeFlowState");
-            if (!isFile(dir/"p"))
+            // The monitors' sums are written when the functionObjects
+            // execute, at the start of the step after the write
+            if (!isFile(dir/"p") || (foStateWritten && !isFile(dir/foState)))
             {
                 return false;
             }
@@ -77,8 +89,9 @@ if (!Pstream::parRun())
 
             WarningInFunction
                 << "Time directory " << times[i].name() << " is incomplete"
-                << " (no uniform/squeezeFlowState with writeComplete, or no"
-                << " p: the run stopped while writing it); moved to "
+                << " (no uniform/squeezeFlowState with writeComplete, no"
+                << " monitor state or no p: the run stopped while writing"
+                << " it); moved to "
                 << aside.name() << ", restarting from an earlier time"
                 << endl;
         }
