@@ -82,11 +82,13 @@ def load_dat(path):
     """Columns of a postProcessing .dat file as {name: numpy array}: the
     column names are the last commented line ('# a b c') before the rows
     (pressForce.dat has one header line, membrane.dat and refinement's
-    faces.dat a title line first).  The one .dat loader of the project."""
+    faces.dat a title line first; leading blanks allowed).  The one .dat
+    loader of the project."""
     names = []
     with open(path) as f:
         for line in f:
-            if not line.strip():
+            line = line.strip()
+            if not line:
                 continue
             if not line.startswith("#"):
                 break

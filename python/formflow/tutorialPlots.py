@@ -74,28 +74,10 @@ def monitorFiles(case, name):
 
 
 def _readDat(path):
-    """One .dat monitor with studies.load_dat (the names on the last
-    comment line before the rows); when that fails, the last comment line
-    (leading blanks allowed) that names every column."""
+    """One .dat monitor through studies.load_dat, its errors as
+    PlotInputError naming the file."""
     try:
-        data = load_dat(path)
-        if "time" in data:
-            return data
-    except (OSError, ValueError, IndexError):
-        pass
-    try:
-        values = np.loadtxt(path, comments="#", ndmin=2)
-        with open(path) as f:
-            heads = [ln.strip().lstrip("#").split() for ln in f
-                     if ln.strip().startswith("#")]
-        names = [h for h in heads if len(h) == values.shape[1]]
-        if not names:
-            raise ValueError("no comment line names its %d columns"
-                             % values.shape[1])
-        names = names[-1]
-        if names[0].lower() == "time":
-            names[0] = "time"
-        return {n: values[:, i] for i, n in enumerate(names)}
+        return load_dat(path)
     except (OSError, ValueError, IndexError) as e:
         raise PlotInputError("cannot read %s: %s" % (path, e)) from e
 
