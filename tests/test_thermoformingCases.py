@@ -20,9 +20,9 @@ from conftest import assert_png  # noqa: E402
 from formflow import mouldGeometry as mg  # noqa: E402
 from formflow import sheetResults as sr  # noqa: E402
 from formflow import thermoformingTheory as tt  # noqa: E402
-
 from formflow.foamcase import get_entry, read_list, set_entry  # noqa: E402
 from formflow.studies import load_dat  # noqa: E402
+
 
 def copyCase(name, tmp_path):
     dst = tmp_path/name
