@@ -20,16 +20,8 @@ import pytest
 REPO = pathlib.Path(__file__).resolve().parents[1]
 
 from formflow.foamcase import write_foam_dict  # noqa: E402,F401  (for the tests)
-
-CONTROL_DICT = """application     materialCurves;
-startFrom       startTime;
-startTime       0;
-stopAt          endTime;
-endTime         1;
-deltaT          1;
-writeControl    timeStep;
-writeInterval   1;
-"""
+from formflow.foamcase import foam_env as _foam_env  # noqa: E402
+from formflow.studies import CONTROL_DICT  # noqa: E402,F401  (for the tests)
 
 
 def pytest_addoption(parser):
@@ -54,16 +46,8 @@ def pytest_collection_modifyitems(config, items):
 
 @pytest.fixture(scope="session")
 def foam_env():
-    """The environment of etc/bashrc, as a dict."""
-    out = subprocess.run(
-        ["bash", "-c", ". '%s/etc/bashrc' >/dev/null 2>&1 && env -0" % REPO],
-        check=True, capture_output=True).stdout
-    env = {}
-    for item in out.split(b"\0"):
-        if b"=" in item:
-            key, _, value = item.partition(b"=")
-            env[key.decode()] = value.decode()
-    return env
+    """The environment of etc/bashrc, as a dict (a copy per session)."""
+    return dict(_foam_env())
 
 
 def run_app(env, args, cwd, log=None, check=True, timeout=1800):
