@@ -28,6 +28,27 @@ IOdictionary membraneProperties
     )
 );
 
+// An unknown entry (a typo: dampnig) is an error naming the nearest one;
+// the sub-dictionaries (heat, tools, refinement, ...) are their owners'
+formFlow::keywordCheck::check
+(
+    membraneProperties,
+    {
+        // The solver
+        "T", "pRef", "heat", "fibreOrientation", "quasiStatic",
+        "kineticLimit", "reportInterval", "snapThroughWindow", "refinement",
+        "plausibleT",
+        // Ignored with a warning (the membraneMonitor functionObject)
+        "monitorInterval",
+        // The sheet (membraneSheet)
+        "sheetModel", "thickness", "solidLaw", "solidOnsetX",
+        "clampedPatches", "clampedPointZones", "clampedStretch",
+        "contactOffset", "damping", "deltaTFactor", "maxDeltaT", "gravity",
+        "massScaling", "minStretch", "wrinkling", "wrinklingResidual",
+        "planeStrainDirection", "pressure", "volume", "tools"
+    }
+);
+
 // The material card: the hyperelastic law and the density
 polymerMaterial material(mesh);
 

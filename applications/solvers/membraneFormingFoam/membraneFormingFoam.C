@@ -34,6 +34,9 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "numberScan.H"
+#include "caseLock.H"
+#include "keywordCheck.H"
 #include <cmath>
 #include "faCFD.H"
 #include "OFstream.H"
@@ -71,6 +74,11 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
+
+    // Numbers beyond a double in the case's files (a sigFpe in OpenFOAM's
+    // reader), then the case's lock: no second run writes into it
+    formFlow::numberScan::checkCase(args);
+    formFlow::caseLock caseLock(args);
     #include "createTime.H"
     #include "createMesh.H"
     #include "createFaMesh.H"

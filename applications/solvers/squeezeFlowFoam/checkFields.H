@@ -86,7 +86,9 @@
         );
         mesh.movePoints(pointsOld);
         thePress.revert();
-        runTime.writeNow();
+        // Never into the start time (the user's input): a stop in the
+        // first step writes <startTime>.failedStart
+        const fileName lastGoodDir(formFlow::keptNames::writeLastGood(runTime));
         #include "writeSolverState.H"
 
         FatalErrorInFunction
@@ -95,8 +97,8 @@
             << alphaMin << ", " << alphaMax << "], p in [" << pMinNow
             << ", " << pMaxNow << "] Pa, max |U| " << UMaxNow
             << " m/s, T in [" << TMinNow << ", " << TMaxNow << "] K)."
-            << nl << "The last good time " << runTime.timeName()
-            << " has been written." << nl;
+            << nl << "The last good time " << runTime.value()
+            << " s has been written to " << lastGoodDir << nl;
 
         if (checkStage == "outer iteration")
         {

@@ -14,6 +14,27 @@ IOdictionary squeezeFlowProperties
     )
 );
 
+// An unknown entry (a typo: thermall) is an error naming the nearest one
+formFlow::keywordCheck::check
+(
+    squeezeFlowProperties,
+    {
+        "thermal", "viscousHeating", "crystallisation", "fibreOrientation",
+        "etaSolid", "cAlpha", "pMin", "pressureCouplingFloor",
+        "airCompressibilityAlpha", "debugPressure", "verbose",
+        "alphaTolerance", "Tmin", "Tmax", "Umax", "air", "A0", "plausibleT",
+        "checkTemperatureRange"
+    }
+);
+if (squeezeFlowProperties.isDict("air"))
+{
+    formFlow::keywordCheck::check
+    (
+        squeezeFlowProperties.subDict("air"),
+        {"R", "mu", "Cp", "kappa", "viscosityRatioMin"}
+    );
+}
+
 const Switch thermal
 (
     squeezeFlowProperties.getOrDefault<Switch>("thermal", false)

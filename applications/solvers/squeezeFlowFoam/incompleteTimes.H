@@ -8,7 +8,8 @@
 // or the monitors' state while another time holds one, or lacks
 // squeezeFlowState while an earlier time holds one (a case written without
 // it, by an older squeezeFlowFoam, is not judged by it), is moved aside to
-// <time>.incomplete (not deleted), with a warning, until a complete one is
+// <time>.incomplete (not deleted; a second one of the same time to
+// <time>.incomplete.1 and so on), with a warning, until a complete one is
 // the latest.  Serial runs only: the processor directories of a
 // decomposed case are left alone.
 if (!Pstream::parRun())
@@ -80,12 +81,11 @@ if (!Pstream::parRun())
                 break;
             }
 
-            const fileName aside(dir + ".incomplete");
-            if (exists(aside))
-            {
-                rmDir(aside);
-            }
-            mv(dir, aside);
+            // An earlier <time>.incomplete is kept: .incomplete.1, ...
+            const fileName aside
+            (
+                formFlow::keptNames::moveAside(dir, ".incomplete")
+            );
 
             WarningInFunction
                 << "Time directory " << times[i].name() << " is incomplete"

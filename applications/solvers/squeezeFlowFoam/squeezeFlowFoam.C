@@ -44,6 +44,10 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "numberScan.H"
+#include "caseLock.H"
+#include "keptNames.H"
+#include "keywordCheck.H"
 #include "reconstructFlux.H"
 #include "pimpleControl.H"
 #include "MULES.H"
@@ -76,6 +80,11 @@ int main(int argc, char *argv[])
     #include "postProcess.H"
 
     #include "setRootCaseLists.H"
+
+    // Numbers beyond a double in the case's files (a sigFpe in OpenFOAM's
+    // reader), then the case's lock: no second run writes into it
+    formFlow::numberScan::checkCase(args);
+    formFlow::caseLock caseLock(args);
     #include "incompleteTimes.H"
     #include "createTime.H"
     #include "createMesh.H"

@@ -70,6 +70,9 @@ SourceFiles
 #include "crystallisationModel.H"
 #include "fibreOrientationModel.H"
 #include "coefficients.H"
+#include "numberScan.H"
+#include "keywordCheck.H"
+#include "caseLock.H"
 #include "meshSearch.H"
 #include "boundBox.H"
 #include "clockTime.H"
@@ -165,56 +168,6 @@ static autoPtr<GeometricField<Type, fvPatchField, volMesh>> mappedField
         return fld;
     }
     return nullptr;
-}
-
-
-//- Stop naming the file and line if a number of a dictionary file is
-//  beyond the range of a double (1e999): OpenFOAM's own tokeniser would
-//  turn its FE_OVERFLOW into a sigFpe crash.  The traps are held while
-//  the numbers are parsed.
-static void checkNumberRange(const fileName& file)
-{
-    if (!isFile(file))
-    {
-        return;
-    }
-    IFstream is(file);
-    std::string line;
-    label lineNo = 0;
-    while (is.good())
-    {
-        is.getLine(line);
-        ++lineNo;
-        std::string::size_type pos = 0;
-        while
-        (
-            (pos = line.find_first_of("0123456789", pos))
-         != std::string::npos
-        )
-        {
-            std::string::size_type start = pos;
-            while (start > 0 && std::strchr("+-.", line[start - 1]))
-            {
-                --start;
-            }
-            const char* begin = line.c_str() + start;
-            char* end = nullptr;
-            std::fenv_t env;
-            std::feholdexcept(&env);
-            const double v = std::strtod(begin, &end);
-            std::feclearexcept(FE_ALL_EXCEPT);
-            std::fesetenv(&env);
-            if (end > begin && !std::isfinite(v))
-            {
-                FatalErrorInFunction
-                    << "File " << file << ", line " << lineNo << ": '"
-                    << std::string(begin, end - begin).c_str()
-                    << "' is beyond the range of a double (about 1.8e308)"
-                    << exit(FatalError);
-            }
-            pos = (end > line.c_str() + pos ? end - line.c_str() : pos + 1);
-        }
-    }
 }
 
 
@@ -378,6 +331,11 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
+
+    // Numbers beyond a double in the case's files (a sigFpe in OpenFOAM's
+    // reader), then the case's lock: no second run writes into it
+    formFlow::numberScan::checkCase(args);
+    formFlow::caseLock caseLock(args);
     #include "createTime.H"
     #include "createMesh.H"
 
@@ -386,7 +344,6 @@ int main(int argc, char *argv[])
     IOstream::defaultPrecision(max(IOstream::defaultPrecision(), 15u));
 
     // Settings
-    checkNumberRange(runTime.path()/runTime.system()/"mapFormingToFlowDict");
     IOdictionary mapDict
     (
         IOobject
@@ -401,6 +358,23 @@ int main(int argc, char *argv[])
     );
 
     Info<< nl << "Settings (" << mapDict.objectPath() << ")" << endl;
+    // An unknown entry (a typo) is an error naming the nearest one
+    formFlow::keywordCheck::check
+    (
+        mapDict,
+        {
+            "subdivision", "maxSamples", "outsideTolerance", "interpolation",
+            "subCellCoverage", "air"
+        }
+    );
+    if (mapDict.isDict("air"))
+    {
+        formFlow::keywordCheck::check
+        (
+            mapDict.subDict("air"),
+            {"T", "theta", "A", "Emolten"}
+        );
+    }
     label N = formFlow::readCount(mapDict, "subdivision", 3, 1);
     if (N > maxSubdivision)
     {

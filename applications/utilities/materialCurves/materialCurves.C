@@ -51,6 +51,10 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
+#include "numberScan.H"
+#include "caseLock.H"
+#include "keywordCheck.H"
+#include "HashTable.H"
 #include "Time.H"
 #include "IOdictionary.H"
 #include "OSspecific.H"
@@ -73,6 +77,11 @@ int main(int argc, char *argv[])
     argList::addBoolOption("noPlot", "Write the CSV tables only");
 
     #include "setRootCase.H"
+
+    // Numbers beyond a double in the case's files (a sigFpe in OpenFOAM's
+    // reader), then the case's lock: no second run writes into it
+    formFlow::numberScan::checkCase(args);
+    formFlow::caseLock caseLock(args);
     #include "createTime.H"
 
     const word dictName("materialCurvesDict");
@@ -82,7 +91,85 @@ int main(int argc, char *argv[])
     curvesIO.readOpt() = IOobject::READ_IF_PRESENT;
     const IOdictionary curvesDict(curvesIO);
 
+    // An unknown entry (a typo) is an error naming the nearest one
+    {
+        const HashTable<wordList> families
+        {
+            {"equationOfState", {"Tmin", "Tmax", "points", "pressures"}},
+            {
+                "viscosity",
+                {
+                    "Tmin", "Tmax", "TPoints", "points", "pressure",
+                    "shearRateMin", "shearRateMax", "temperatures"
+                }
+            },
+            {
+                "crystallisation",
+                {
+                    "Tstart", "Tend", "coolingRates", "isothermalDuration",
+                    "isothermalTemperatures", "points", "steps"
+                }
+            },
+            {"thermal", {"Tmin", "Tmax", "points"}},
+            {
+                "fibreOrientation",
+                {"A0", "duration", "shearRate", "steps", "velocityGradient"}
+            },
+            {
+                "solidState",
+                {
+                    "Fmolten", "X", "points", "sigmaMolten", "stretchMin",
+                    "stretchMax"
+                }
+            },
+            {"hyperelastic", {"angles", "points", "states", "stretchMax"}}
+        };
+        formFlow::keywordCheck::check(curvesDict, families.sortedToc());
+        forAllConstIters(families, iter)
+        {
+            if (curvesDict.isDict(iter.key()))
+            {
+                formFlow::keywordCheck::check
+                (
+                    curvesDict.subDict(iter.key()),
+                    iter.val()
+                );
+            }
+        }
+    }
+
     const polymerMaterial material(runTime);
+
+    // Every family of the card constructed (its entries checked) before
+    // anything is written
+    if (material.has("equationOfState"))
+    {
+        material.eos();
+    }
+    if (material.has("viscosity"))
+    {
+        material.viscosity();
+    }
+    if (material.has("crystallisation"))
+    {
+        material.crystallisation();
+    }
+    if (material.has("thermal"))
+    {
+        material.thermal();
+    }
+    if (material.has("fibreOrientation"))
+    {
+        material.fibreOrientation();
+    }
+    if (material.has("solidState"))
+    {
+        material.solidState();
+    }
+    if (material.has("hyperelastic"))
+    {
+        material.hyperelastic();
+    }
 
     const fileName outputDir
     (

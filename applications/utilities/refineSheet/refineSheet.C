@@ -51,9 +51,12 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "numberScan.H"
+#include "caseLock.H"
 #include "faCFD.H"
 #include "timeSelector.H"
 #include "IFstream.H"
+#include "membraneInputCheck.H"
 #include "OFstream.H"
 #include "pointIOField.H"
 #include "labelIOList.H"
@@ -191,6 +194,11 @@ int main(int argc, char *argv[])
     argList::noParallel();
 
     #include "setRootCase.H"
+
+    // Numbers beyond a double in the case's files (a sigFpe in OpenFOAM's
+    // reader), then the case's lock: no second run writes into it
+    formFlow::numberScan::checkCase(args);
+    formFlow::caseLock caseLock(args);
     #include "createTime.H"
 
     const instantList times = timeSelector::select0(runTime, args);
@@ -234,6 +242,21 @@ int main(int argc, char *argv[])
     {
         IFstream is(stateFile);
         state.read(is);
+    }
+
+    // A diverged or incomplete source time is refused (issue 17): every
+    // number of the state finite and in range, and the fields of the
+    // write present
+    membraneInputCheck::checkRestartState(state, stateFile);
+    for (const word& f : wordList({"h", "lambda1", "lambda2"}))
+    {
+        if (!isFile(runTime.timePath()/f))
+        {
+            FatalErrorInFunction
+                << "Time " << timeName << " has the sheet state "
+                << stateFile << " but no field " << runTime.timePath()/f
+                << ": an incomplete write, not refined" << exit(FatalError);
+        }
     }
 
     // The sheet before the event

@@ -140,6 +140,13 @@ public:
     //- Runtime type information
     TypeName("Nakamura");
 
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline): the card's entries are checked against them
+    virtual wordList coeffNames() const
+    {
+        return {"n", "dH", "Kmax", "Tmax", "D", "coolingRateTable"};
+    }
+
 
     // Constructors
 

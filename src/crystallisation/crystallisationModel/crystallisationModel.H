@@ -60,6 +60,7 @@ SourceFiles
 #define crystallisationModel_H
 
 #include "dictionary.H"
+#include "wordList.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
 
@@ -89,6 +90,10 @@ public:
 
     //- Runtime type information
     TypeName("crystallisationModel");
+
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline), for the check of the card's entries
+    virtual wordList coeffNames() const = 0;
 
 
     // Declare run-time constructor selection table

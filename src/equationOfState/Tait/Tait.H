@@ -152,6 +152,14 @@ public:
     //- Runtime type information
     TypeName("Tait");
 
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline): the card's entries are checked against them
+    virtual wordList coeffNames() const
+    {
+        return {"C", "b1m", "b2m", "b3m", "b4m", "b1s", "b2s", "b3s",
+            "b4s", "b5", "b6", "b7", "b8", "b9"};
+    }
+
 
     // Constructors
 

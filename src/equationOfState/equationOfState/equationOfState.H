@@ -53,6 +53,7 @@ SourceFiles
 #define formFlowEquationOfState_H
 
 #include "dictionary.H"
+#include "wordList.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
 
@@ -71,6 +72,10 @@ public:
 
     //- Runtime type information
     TypeName("equationOfState");
+
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline), for the check of the card's entries
+    virtual wordList coeffNames() const = 0;
 
 
     // Declare run-time constructor selection table

@@ -61,6 +61,13 @@ public:
     //- Runtime type information
     TypeName("perfectGas");
 
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline): the card's entries are checked against them
+    virtual wordList coeffNames() const
+    {
+        return {"R"};
+    }
+
 
     // Constructors
 

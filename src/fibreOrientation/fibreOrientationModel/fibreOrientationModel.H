@@ -83,6 +83,10 @@ public:
     //- Runtime type information
     TypeName("fibreOrientationModel");
 
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline), for the check of the card's entries
+    virtual wordList coeffNames() const = 0;
+
 
     // Declare run-time constructor selection table
 

@@ -82,6 +82,13 @@ public:
     //- Runtime type information
     TypeName("MooneyRivlin");
 
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline): the card's entries are checked against them
+    virtual wordList coeffNames() const
+    {
+        return {"C10", "C01"};
+    }
+
 
     // Constructors
 

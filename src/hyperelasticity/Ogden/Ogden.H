@@ -86,6 +86,13 @@ public:
     //- Runtime type information
     TypeName("Ogden");
 
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline): the card's entries are checked against them
+    virtual wordList coeffNames() const
+    {
+        return {"mu", "alpha"};
+    }
+
 
     // Constructors
 

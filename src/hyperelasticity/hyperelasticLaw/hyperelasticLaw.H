@@ -67,6 +67,7 @@ SourceFiles
 #define hyperelasticLaw_H
 
 #include "dictionary.H"
+#include "wordList.H"
 #include "symmTensor2D.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
@@ -86,6 +87,10 @@ public:
 
     //- Runtime type information
     TypeName("hyperelasticLaw");
+
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline), for the check of the card's entries
+    virtual wordList coeffNames() const = 0;
 
 
     // Declare run-time constructor selection table

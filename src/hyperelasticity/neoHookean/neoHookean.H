@@ -72,6 +72,13 @@ public:
     //- Runtime type information
     TypeName("neoHookean");
 
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline): the card's entries are checked against them
+    virtual wordList coeffNames() const
+    {
+        return {"C10"};
+    }
+
 
     // Constructors
 

@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "polymerMaterial.H"
+#include "keywordCheck.H"
 #include "Time.H"
 #include "equationOfState.H"
 #include "viscosityLaw.H"
@@ -83,6 +84,25 @@ Foam::polymerMaterial::~polymerMaterial()
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+namespace
+{
+
+//- An unknown entry of a family or of its <model>Coeffs (a typo) is an
+//  error naming the nearest coefficient of the model
+template<class Model>
+void checkModelEntries(const Foam::dictionary& dict, const Model& model)
+{
+    Foam::formFlow::keywordCheck::checkModel
+    (
+        dict,
+        model.type(),
+        model.coeffNames()
+    );
+}
+
+} // End anonymous namespace
+
+
 bool Foam::polymerMaterial::has(const word& family) const
 {
     return isDict(family);
@@ -94,6 +114,7 @@ const Foam::equationOfState& Foam::polymerMaterial::eos() const
     if (!eos_.valid())
     {
         eos_ = equationOfState::New(familyDict("equationOfState"));
+        checkModelEntries(familyDict("equationOfState"), *eos_);
     }
     return *eos_;
 }
@@ -104,6 +125,7 @@ const Foam::viscosityLaw& Foam::polymerMaterial::viscosity() const
     if (!viscosity_.valid())
     {
         viscosity_ = viscosityLaw::New(familyDict("viscosity"));
+        checkModelEntries(familyDict("viscosity"), *viscosity_);
     }
     return *viscosity_;
 }
@@ -116,6 +138,7 @@ Foam::polymerMaterial::crystallisation() const
     {
         crystallisation_ =
             crystallisationModel::New(familyDict("crystallisation"));
+        checkModelEntries(familyDict("crystallisation"), *crystallisation_);
     }
     return *crystallisation_;
 }
@@ -125,6 +148,11 @@ const Foam::thermalProperties& Foam::polymerMaterial::thermal() const
 {
     if (!thermal_.valid())
     {
+        formFlow::keywordCheck::check
+        (
+            familyDict("thermal"),
+            {"Cp", "kappa", "kappaThickness", "emissivity"}
+        );
         thermal_.reset(new thermalProperties(familyDict("thermal")));
     }
     return *thermal_;
@@ -138,6 +166,7 @@ Foam::polymerMaterial::fibreOrientation() const
     {
         fibreOrientation_ =
             fibreOrientationModel::New(familyDict("fibreOrientation"));
+        checkModelEntries(familyDict("fibreOrientation"), *fibreOrientation_);
     }
     return *fibreOrientation_;
 }
@@ -148,6 +177,7 @@ const Foam::solidStateModel& Foam::polymerMaterial::solidState() const
     if (!solidState_.valid())
     {
         solidState_ = solidStateModel::New(familyDict("solidState"));
+        checkModelEntries(familyDict("solidState"), *solidState_);
     }
     return *solidState_;
 }
@@ -158,6 +188,7 @@ const Foam::hyperelasticLaw& Foam::polymerMaterial::hyperelastic() const
     if (!hyperelastic_.valid())
     {
         hyperelastic_ = hyperelasticLaw::New(familyDict("hyperelastic"));
+        checkModelEntries(familyDict("hyperelastic"), *hyperelastic_);
     }
     return *hyperelastic_;
 }

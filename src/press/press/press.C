@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "press.H"
+#include "keywordCheck.H"
 #include "coefficients.H"
 #include "addToRunTimeSelectionTable.H"
 #include "Time.H"
@@ -283,6 +284,17 @@ Foam::press::press(fvMesh& mesh)
     modeOld_(controlMode::profile)
 {
     Info<< "Reading the press " << objectPath() << endl;
+
+    // An unknown entry (a typo) is an error naming the nearest one
+    formFlow::keywordCheck::check
+    (
+        *this,
+        {
+            "gapDirection", "lowerTool", "upperTool", "vents", "profile",
+            "displacement", "velocity", "finalGap", "maxForce",
+            "forceRelaxation", "pRef", "forceScale"
+        }
+    );
 
     if (mag(gapDir_) < SMALL)
     {

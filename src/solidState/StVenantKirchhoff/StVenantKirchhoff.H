@@ -139,6 +139,14 @@ public:
     //- Runtime type information
     TypeName("StVenantKirchhoff");
 
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline): the card's entries are checked against them
+    virtual wordList coeffNames() const
+    {
+        return {"E", "nu", "E1", "E2", "E3", "nu12", "nu13", "nu23", "G12",
+            "G13", "G23", "e1", "e2"};
+    }
+
 
     // Constructors
 

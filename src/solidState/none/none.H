@@ -59,6 +59,13 @@ public:
     //- Runtime type information
     TypeName("none");
 
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline): the card's entries are checked against them
+    virtual wordList coeffNames() const
+    {
+        return wordList();
+    }
+
 
     // Constructors
 

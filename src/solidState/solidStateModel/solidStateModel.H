@@ -64,6 +64,7 @@ SourceFiles
 #define solidStateModel_H
 
 #include "dictionary.H"
+#include "wordList.H"
 #include "tensor.H"
 #include "symmTensor.H"
 #include "autoPtr.H"
@@ -84,6 +85,10 @@ public:
 
     //- Runtime type information
     TypeName("solidStateModel");
+
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline), for the check of the card's entries
+    virtual wordList coeffNames() const = 0;
 
 
     // Declare run-time constructor selection table

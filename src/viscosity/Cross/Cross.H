@@ -80,6 +80,13 @@ public:
     //- Runtime type information
     TypeName("Cross");
 
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline): the card's entries are checked against them
+    virtual wordList coeffNames() const
+    {
+        return {"n", "tauStar", "eta0", "etaInf"};
+    }
+
 
     // Constructors
 

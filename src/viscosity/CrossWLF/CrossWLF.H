@@ -110,6 +110,14 @@ public:
     //- Runtime type information
     TypeName("CrossWLF");
 
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline): the card's entries are checked against them
+    virtual wordList coeffNames() const
+    {
+        return {"n", "tauStar", "D1", "D2", "D3", "A1", "A2", "etaInf",
+            "etaMax"};
+    }
+
 
     // Constructors
 

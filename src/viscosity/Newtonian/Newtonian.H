@@ -60,6 +60,13 @@ public:
     //- Runtime type information
     TypeName("Newtonian");
 
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline): the card's entries are checked against them
+    virtual wordList coeffNames() const
+    {
+        return {"eta"};
+    }
+
 
     // Constructors
 

@@ -48,6 +48,7 @@ SourceFiles
 #define formFlowViscosityLaw_H
 
 #include "dictionary.H"
+#include "wordList.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
 
@@ -66,6 +67,10 @@ public:
 
     //- Runtime type information
     TypeName("viscosityLaw");
+
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline), for the check of the card's entries
+    virtual wordList coeffNames() const = 0;
 
 
     // Declare run-time constructor selection table

@@ -102,6 +102,13 @@ public:
     //- Runtime type information
     TypeName("Jeffery");
 
+    //- The entries of the model's coefficients (<model>Coeffs or
+    //  inline): the card's entries are checked against them
+    virtual wordList coeffNames() const
+    {
+        return {"lambda", "aspectRatio", "CI", "closure"};
+    }
+
 
     // Constructors
 
