@@ -49,6 +49,15 @@ formFlow::keywordCheck::check
     }
 );
 
+// Start-up validation (issue 17, src/membrane/inputCheck; the time
+// controls before createTime): the entries of membraneProperties, then
+// each field as it is read
+membraneInputCheck::checkMembraneProperties(membraneProperties, runTime);
+const Vector2D<scalar> plausibleT
+(
+    membraneInputCheck::plausibleT(membraneProperties)
+);
+
 // The material card: the hyperelastic law and the density
 polymerMaterial material(mesh);
 
@@ -71,6 +80,14 @@ areaScalarField h
         IOobject::AUTO_WRITE
     ),
     aMesh
+);
+membraneInputCheck::checkAreaField
+(
+    h,
+    0,
+    GREAT,
+    true,
+    "the thickness must be positive"
 );
 
 areaScalarField lambda1
@@ -193,6 +210,7 @@ autoPtr<dictionary> restartStatePtr;
     {
         IFstream is(stateFile);
         restartStatePtr.reset(new dictionary(is));
+        membraneInputCheck::checkRestartState(restartStatePtr(), stateFile);
 
         // A sheet refined by refineSheet keeps its reference points as
         // points0 next to its topology
@@ -308,6 +326,15 @@ if (membraneProperties.found("heat"))
             aMesh
         )
     );
+    membraneInputCheck::checkAreaField
+    (
+        TPtr(),
+        plausibleT.x(),
+        plausibleT.y(),
+        false,
+        "kelvin expected; Celsius? (entry plausibleT of "
+        "membraneProperties overrides the range)"
+    );
 
     auto newField = [&](const word& name, const dimensionSet& dims)
     {
@@ -405,16 +432,14 @@ if (membraneProperties.found("fibreOrientation"))
         );
     }
 
-    forAll(APtr(), facei)
-    {
-        if (mag(tr(APtr()[facei]) - 1) > 1e-6)
-        {
-            FatalIOErrorInFunction(fibreDict)
-                << "The orientation tensor A must have unit trace: face "
-                << facei << " has tr(A) = " << tr(APtr()[facei])
-                << " (entry A0 or field A)" << exit(FatalIOError);
-        }
-    }
+    membraneInputCheck::checkOrientation
+    (
+        APtr(),
+        fibreDict,
+        AHeader.readOpt() == IOobject::MUST_READ
+      ? "field file " + APtr().objectPath()
+      : "entry A0 of " + fibreDict.name()
+    );
 
     fibresPtr = &material.fibreOrientation();
     FOld = sheet.faceDeformationGradients();
@@ -424,6 +449,12 @@ if (membraneProperties.found("fibreOrientation"))
         APtr().primitiveFieldRef() =
             restartStatePtr().get<symmTensorField>("A");
         APtr().correctBoundaryConditions();
+        membraneInputCheck::checkOrientation
+        (
+            APtr(),
+            fibreDict,
+            "entry A of the restart state"
+        );
         FOld = restartStatePtr().get<tensorField>("FOld");
         fibrePending = restartStatePtr().get<scalar>("fibrePending");
     }

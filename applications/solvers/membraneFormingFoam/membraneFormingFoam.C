@@ -49,6 +49,7 @@ Description
 #include "viscosityLaw.H"
 #include "coefficients.H"
 #include "membraneSheet.H"
+#include "membraneInputCheck.H"
 #include "sheetHeat.H"
 #include "thermalProperties.H"
 #include "crystallisationModel.H"
@@ -78,6 +79,8 @@ int main(int argc, char *argv[])
     // Numbers beyond a double in the case's files (a sigFpe in OpenFOAM's
     // reader), then the case's lock: no second run writes into it
     formFlow::numberScan::checkCase(args);
+    // The time controls of system/controlDict, before Time reads them
+    membraneInputCheck::checkTimeControls(args.path());
     formFlow::caseLock caseLock(args);
     #include "createTime.H"
     #include "createMesh.H"
@@ -92,6 +95,17 @@ int main(int argc, char *argv[])
     // Percentage done and remaining wall time of the progress lines, from
     // the recent rate (the stable step shrinks as the sheet thins)
     formFlow::progressEstimator progress(runTime.value(), tEnd);
+
+    // The last time whose state is on disk and sound (issue 17): the start
+    // time, then each checked write
+    word lastGoodTime = runTime.timeName();
+    const word startTimeName = runTime.timeName();
+    auto lastGood = [&]()
+    {
+        return
+            "the last good time is " + lastGoodTime
+          + (lastGoodTime == startTimeName ? " (the start time)" : "");
+    };
 
     while (runTime.run())
     {
@@ -115,7 +129,8 @@ int main(int argc, char *argv[])
         {
             FatalErrorInFunction
                 << "The sheet diverged at time " << runTime.timeName()
-                << " s (step " << nSteps << "): reduce deltaTFactor in "
+                << " s (step " << nSteps << "), not written; "
+                << lastGood().c_str() << ".  Reduce deltaTFactor in "
                 << membraneProperties.objectPath()
                 << exit(FatalError);
         }
@@ -154,6 +169,34 @@ int main(int argc, char *argv[])
 
         if (runTime.writeTime())
         {
+            // Never keep a diverged state: check it before the write
+            string bad(sheet.checkState());
+            if (bad.empty() && heatPtr.valid())
+            {
+                const scalarField Tm(heatPtr->meanT());
+                forAll(Tm, facei)
+                {
+                    if (!std::isfinite(Tm[facei]) || !(Tm[facei] > 0))
+                    {
+                        bad =
+                            "face " + Foam::name(facei)
+                          + " has the temperature "
+                          + Foam::name(Tm[facei]) + " K";
+                        break;
+                    }
+                }
+            }
+            if (bad.size())
+            {
+                FatalErrorInFunction
+                    << "The sheet diverged by time " << runTime.timeName()
+                    << " s (step " << nSteps << "): " << bad.c_str() << nl
+                    << "    Time " << runTime.timeName() << " is not "
+                    << "written; " << lastGood().c_str() << ".  Reduce "
+                    << "deltaTFactor or the load in "
+                    << membraneProperties.objectPath() << exit(FatalError);
+            }
+
             sheet.updateFields
             (
                 h,
@@ -185,6 +228,8 @@ int main(int argc, char *argv[])
             runTime.write();
             #include "writeState.H"
             #include "writeSheet.H"
+
+            lastGoodTime = runTime.timeName();
 
             Info<< "Time = " << runTime.timeName() << ": written, "
                 << nSteps << " steps, sheet volume "

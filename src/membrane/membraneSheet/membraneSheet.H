@@ -768,6 +768,16 @@ public:
             //- Current thickness of every face [m]
             tmp<scalarField> faceThickness() const;
 
+            //- Check the state against the bounds of a time to keep
+            //  (issue 17): finite positions and velocities, a positive
+            //  finite thickness, finite energies, and the kinetic energy
+            //  of the half-step velocities at most kineticBound times
+            //  the work done on the sheet (|W_ext| + |W_contact|; a
+            //  sound explicit step cannot make more) plus 1e-6 M
+            //  A_min/dt^2 (round-off; A_min the smallest reference
+            //  triangle).  Returns the first violation, empty when sound
+            string checkState(const scalar kineticBound = 10) const;
+
             //- Thickness model
             thicknessModelType thicknessModel() const
             {

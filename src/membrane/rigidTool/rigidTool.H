@@ -132,6 +132,27 @@ private:
         //- Tool temperature [K]
         scalar T_;
 
+        //- Is the surface open (rim edges; one-sided contact)?
+        bool open_;
+
+
+    // Private Member Functions
+
+        //- Check the STL file before it is read: an ASCII file complete
+        //  (every facet whole, the closing endsolid), a binary one of the
+        //  size its triangle count declares, not empty; returns file
+        static fileName checkedFile
+        (
+            const fileName& file,
+            const dictionary& dict
+        );
+
+        //- Check the read surface: finite points, no degenerate
+        //  triangle, a manifold with consistent normals (every interior
+        //  edge used by two triangles in opposite directions); open
+        //  (rim edges) unless entry closed is true
+        void checkSurface(const dictionary& dict, const fileName& file);
+
 
 public:
 
@@ -219,6 +240,12 @@ public:
         //- Is x deeper than tol inside the tool at time t (within
         //  searchDistance)?
         bool inside(const point& x, const scalar t, const scalar tol) const;
+
+        //- Is the surface open (rim edges)?  Contact is then one-sided
+        bool open() const
+        {
+            return open_;
+        }
 };
 
 
