@@ -1041,8 +1041,9 @@ def test_bad_thickness(tmp_path, foam_env):
     case = square_case(tmp_path, "thickness", "clampedPatches (edges);\n",
                        h0=0)
     log = mesh_and_run(foam_env, case, expect_fail=True)
-    assert "Non-positive initial thickness" in log
-    assert "field h" in log
+    # issue 17: FatalIOError naming the file, the field and the face
+    assert "Field h: face 0 has h = 0, must be > 0" in log
+    assert "thickness must be positive" in log and "0/h" in log
 
 
 def test_bad_contact_law(tmp_path, foam_env):

@@ -378,9 +378,18 @@ void Foam::membraneInputCheck::checkAreaField
             }
             else
             {
-                FatalIOError
-                    << "outside " << (positive ? "(" : "[") << minValue
-                    << ", " << maxValue << "]";
+                if (maxValue >= GREAT)
+                {
+                    FatalIOError
+                        << "must be " << (positive ? "> " : ">= ")
+                        << minValue;
+                }
+                else
+                {
+                    FatalIOError
+                        << "outside " << (positive ? "(" : "[") << minValue
+                        << ", " << maxValue << "]";
+                }
                 if (low && hint.size())
                 {
                     FatalIOError << ": " << hint.c_str();
