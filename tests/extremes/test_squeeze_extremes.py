@@ -365,6 +365,11 @@ def test_crystallisation_temperature(tmp_path, foam_env, request, where):
         for key in T_ENTRIES:
             if key in entries and np.ndim(entries[key]) == 0:
                 Tfile.boundary_field[patch][key] = T0
+    if where == "far below":
+        # Below the card's no-flow temperature (Cross-WLF eta0 above
+        # etaSolid): refused at start-up unless asked for (issue 17)
+        sfp = case / "constant" / "squeezeFlowProperties"
+        sfp.write_text(sfp.read_text() + "\ncheckTemperatureRange false;\n")
     code, log = solve(foam_env, case)
     f = check(request, code, log, case)
     if f is not None:

@@ -262,6 +262,66 @@ volScalarField T
     mesh
 );
 
+// Crystallisation: the Nakamura integral theta [-], X = 1 - exp(-theta^n)
+autoPtr<volScalarField> thetaPtr;
+if (crystallisation)
+{
+    thetaPtr.reset
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                "theta",
+                runTime.timeName(),
+                mesh,
+                IOobject::READ_IF_PRESENT,
+                IOobject::AUTO_WRITE
+            ),
+            mesh,
+            dimensionedScalar(dimless, Zero),
+            zeroGradientFvPatchScalarField::typeName
+        )
+    );
+    thetaPtr().oldTime();
+}
+
+// Fibre orientation tensor A [-], tr(A) = 1
+const symmTensor A0
+(
+    squeezeFlowProperties.getOrDefault<symmTensor>
+    (
+        "A0",
+        symmTensor(1.0/3.0, 0, 0, 1.0/3.0, 0, 1.0/3.0)
+    )
+);
+
+autoPtr<volSymmTensorField> APtr;
+if (fibreOrientation)
+{
+    APtr.reset
+    (
+        new volSymmTensorField
+        (
+            IOobject
+            (
+                "A",
+                runTime.timeName(),
+                mesh,
+                IOobject::READ_IF_PRESENT,
+                IOobject::AUTO_WRITE
+            ),
+            mesh,
+            dimensionedSymmTensor("A0", dimless, A0),
+            zeroGradientFvPatchSymmTensorField::typeName
+        )
+    );
+    APtr().oldTime();
+}
+
+// Start-up checks of the fields and of the card over their range
+#include "checkInitialFields.H"
+
 #include "createPhi.H"
 
 mesh.setFluxRequired(p.name());
@@ -392,63 +452,6 @@ surfaceScalarField rhoPhi
     ),
     fvc::interpolate(rho)*phi
 );
-
-// Crystallisation: the Nakamura integral theta [-], X = 1 - exp(-theta^n)
-autoPtr<volScalarField> thetaPtr;
-if (crystallisation)
-{
-    thetaPtr.reset
-    (
-        new volScalarField
-        (
-            IOobject
-            (
-                "theta",
-                runTime.timeName(),
-                mesh,
-                IOobject::READ_IF_PRESENT,
-                IOobject::AUTO_WRITE
-            ),
-            mesh,
-            dimensionedScalar(dimless, Zero),
-            zeroGradientFvPatchScalarField::typeName
-        )
-    );
-    thetaPtr().oldTime();
-}
-
-// Fibre orientation tensor A [-], tr(A) = 1
-autoPtr<volSymmTensorField> APtr;
-if (fibreOrientation)
-{
-    const symmTensor A0
-    (
-        squeezeFlowProperties.getOrDefault<symmTensor>
-        (
-            "A0",
-            symmTensor(1.0/3.0, 0, 0, 1.0/3.0, 0, 1.0/3.0)
-        )
-    );
-
-    APtr.reset
-    (
-        new volSymmTensorField
-        (
-            IOobject
-            (
-                "A",
-                runTime.timeName(),
-                mesh,
-                IOobject::READ_IF_PRESENT,
-                IOobject::AUTO_WRITE
-            ),
-            mesh,
-            dimensionedSymmTensor("A0", dimless, A0),
-            zeroGradientFvPatchSymmTensorField::typeName
-        )
-    );
-    APtr().oldTime();
-}
 
 // The press -----------------------------------------------------------------
 

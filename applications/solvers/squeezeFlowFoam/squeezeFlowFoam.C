@@ -66,6 +66,7 @@ Description
 #include "IFstream.H"
 #include "progressEstimator.H"
 #include "muteInfo.H"
+#include "inputChecks.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -84,6 +85,7 @@ int main(int argc, char *argv[])
     // Numbers beyond a double in the case's files (a sigFpe in OpenFOAM's
     // reader), then the case's lock: no second run writes into it
     formFlow::numberScan::checkCase(args);
+    #include "checkControlDict.H"
     formFlow::caseLock caseLock(args);
     #include "incompleteTimes.H"
     #include "createTime.H"

@@ -113,18 +113,15 @@ void writeShear
             symmTensor(0.5, 0.5, 0, 0.5, 0, 0)
         )
     );
-    if
-    (
-        mag(tr(A0) - 1) > 1e-6
-     || fibreOrientationModel::principalValues(A0).x() < -1e-9
-    )
+    const string defect(fibreOrientationModel::orientationDefect(A0));
+    if (!defect.empty())
     {
         formFlow::badCoeff
         (
             dict,
             "A0",
             "not an orientation tensor (needs tr(A0) = 1 and no negative"
-            " eigenvalue)"
+            " eigenvalue): " + defect
         );
     }
 

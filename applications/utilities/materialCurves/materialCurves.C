@@ -171,6 +171,31 @@ int main(int argc, char *argv[])
         material.hyperelastic();
     }
 
+    // Density and viscosity over the curves' grids, before anything is
+    // written
+    if (material.has("equationOfState"))
+    {
+        materialCurves::checkEquationOfState
+        (
+            material.eos(),
+            material,
+            curvesDict.subOrEmptyDict("equationOfState")
+        );
+    }
+    if (material.has("viscosity"))
+    {
+        materialCurves::checkViscosity
+        (
+            material.viscosity(),
+            material,
+            curvesDict.subOrEmptyDict("viscosity")
+        );
+    }
+    materialCurves::checkFibreOrientation
+    (
+        curvesDict.subOrEmptyDict("fibreOrientation")
+    );
+
     const fileName outputDir
     (
         runTime.globalPath()/"postProcessing"/"materialCurves"

@@ -55,6 +55,27 @@ class hyperelasticLaw;
 namespace materialCurves
 {
 
+//- Stop with a FatalIOError naming the card's family, T and p where the
+//  density or compressibility is negative or not finite over the grid of
+//  the curves (dict); before any file is written
+void checkEquationOfState
+(
+    const equationOfState& model,
+    const dictionary& cardDict,
+    const dictionary& dict
+);
+
+//- The same for the viscosity (eta and eta0 positive and finite)
+void checkViscosity
+(
+    const viscosityLaw& model,
+    const dictionary& cardDict,
+    const dictionary& dict
+);
+
+//- The initial orientation tensor A0 of the fibre curves (dict)
+void checkFibreOrientation(const dictionary& dict);
+
 void writeEquationOfState
 (
     const equationOfState& model,

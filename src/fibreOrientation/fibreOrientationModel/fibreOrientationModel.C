@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "fibreOrientationModel.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -185,6 +186,43 @@ Foam::symmTensor Foam::fibreOrientationModel::realise(const symmTensor& A)
     }
 
     return symmTensor::I/3;
+}
+
+
+const Foam::scalar Foam::fibreOrientationModel::orientationTolerance = 1e-6;
+
+
+Foam::string Foam::fibreOrientationModel::orientationDefect
+(
+    const symmTensor& A,
+    const scalar tol
+)
+{
+    for (direction i = 0; i < symmTensor::nComponents; ++i)
+    {
+        if (!std::isfinite(A[i]))
+        {
+            return "a component is not finite";
+        }
+    }
+
+    OStringStream os;
+
+    if (mag(tr(A) - 1) > tol)
+    {
+        os  << "tr(A) = " << tr(A) << ", not 1 (tolerance " << tol << ")";
+        return os.str();
+    }
+
+    const scalar minEigen = principalValues(A).x();
+    if (minEigen < -tol)
+    {
+        os  << "eigenvalue " << minEigen << " < 0: not positive"
+            << " semi-definite (tolerance " << tol << ")";
+        return os.str();
+    }
+
+    return string::null;
 }
 
 

@@ -136,6 +136,20 @@ public:
         //  (cyclic Jacobi rotations, accurate for repeated eigenvalues)
         static vector principalValues(const symmTensor& A);
 
+        //- Tolerance of orientationDefect: |tr(A) - 1| and the most
+        //  negative eigenvalue [-]
+        static const scalar orientationTolerance;
+
+        //- Why A is not an orientation tensor (finite, tr(A) = 1 and no
+        //  eigenvalue below 0, both within tol; symmetric by storage);
+        //  empty if it is one.  The one check of an initial A of every
+        //  application
+        static string orientationDefect
+        (
+            const symmTensor& A,
+            const scalar tol = orientationTolerance
+        );
+
         //- The scalar shear rate gammaDot = sqrt(2 D:D) of the velocity
         //  gradient L (L_ij = du_i/dx_j), 1/s
         static scalar shearRate(const tensor& L);
