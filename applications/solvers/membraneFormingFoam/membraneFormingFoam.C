@@ -150,10 +150,10 @@ int main(int argc, char *argv[])
         #include "quasiStaticCheck.H"
         #include "snapThroughCheck.H"
 
+        // Every step: the estimator keeps a thinned history of its own
+        progress.update(runTime.value());
         if (nSteps % reportInterval == 0)
         {
-            progress.update(runTime.value());
-
             Info<< "Time = " << runTime.timeName()
                 << "  deltaT = " << dt
                 << "  steps = " << nSteps

@@ -17,7 +17,6 @@ License
 
 #include "progressEstimator.H"
 #include <cmath>
-#include <algorithm>
 #include <cstdio>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -25,53 +24,62 @@ License
 Foam::formFlow::progressEstimator::progressEstimator
 (
     const scalar tStart,
-    const scalar tEnd,
-    const scalar averagingTime
+    const scalar tEnd
 )
 :
     tStart_(tStart),
     tEnd_(tEnd),
-    averagingTime_(averagingTime),
     clock_(),
-    tLast_(tStart),
-    wallLast_(0),
-    rate_(-1),
-    t_(tStart)
-{}
+    tSamples_(),
+    wallSamples_(),
+    stride_(1),
+    sinceSample_(0),
+    t_(tStart),
+    wall_(0)
+{
+    tSamples_.append(tStart);
+    wallSamples_.append(0);
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::formFlow::progressEstimator::thin()
+{
+    label n = 0;
+    for (label i = 0; i < tSamples_.size(); i += 2)
+    {
+        tSamples_[n] = tSamples_[i];
+        wallSamples_[n] = wallSamples_[i];
+        ++n;
+    }
+    tSamples_.resize(n);
+    wallSamples_.resize(n);
+    stride_ *= 2;
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::formFlow::progressEstimator::update(const scalar t)
 {
-    t_ = t;
-
-    const scalar wall = clock_.elapsedTime();
-    const scalar dWall = wall - wallLast_;
-    const scalar dt = t - tLast_;
-
-    if (dt <= 0)
+    if (t <= t_)
     {
         return;
     }
+    t_ = t;
+    wall_ = clock_.elapsedTime();
 
-    const scalar rate = dWall/dt;
-    if (rate_ < 0)
+    if (++sinceSample_ >= stride_)
     {
-        rate_ = rate;
+        sinceSample_ = 0;
+        tSamples_.append(t_);
+        wallSamples_.append(wall_);
+        if (tSamples_.size() >= maxSamples_)
+        {
+            thin();
+        }
     }
-    else
-    {
-        // Over the last quarter of the run so far in a short run, so that
-        // the start-up is forgotten there too
-        const scalar tau =
-            std::min(averagingTime_, std::max(0.25*wall, scalar(1e-3)));
-        const scalar w = 1 - std::exp(-dWall/tau);
-        rate_ += w*(rate - rate_);
-    }
-
-    tLast_ = t;
-    wallLast_ = wall;
 }
 
 
@@ -87,11 +95,87 @@ Foam::scalar Foam::formFlow::progressEstimator::fractionDone() const
 
 Foam::scalar Foam::formFlow::progressEstimator::remaining() const
 {
-    if (rate_ < 0)
+    const scalar D = tEnd_ - t_ > 0 ? tEnd_ - t_ : 0;
+
+    // Sums of the normal equations of the fit over the last half of the
+    // wall time, in x = t - tNow (the current point included)
+    scalar s[5] = {0, 0, 0, 0, 0};
+    scalar r[3] = {0, 0, 0};
+    scalar xMin = 0;
+    const auto add = [&](const scalar ti, const scalar wi)
+    {
+        const scalar x = ti - t_;
+        xMin = min(xMin, x);
+        scalar xk = 1;
+        for (label k = 0; k < 5; ++k)
+        {
+            if (k < 3)
+            {
+                r[k] += xk*wi;
+            }
+            s[k] += xk;
+            xk *= x;
+        }
+    };
+    forAll(tSamples_, i)
+    {
+        if (wallSamples_[i] >= 0.5*wall_ && tSamples_[i] < t_)
+        {
+            add(tSamples_[i], wallSamples_[i]);
+        }
+    }
+    if (s[0] < 1 && tSamples_.size())
+    {
+        // Early on: the latest sample before now
+        add(tSamples_.last(), wallSamples_.last());
+    }
+    add(t_, wall_);
+
+    if (s[0] < 2)
     {
         return -1;
     }
-    return rate_*(tEnd_ - t_ > 0 ? tEnd_ - t_ : 0);
+
+    // The straight line: the recent rate c1
+    const scalar d2 = s[0]*s[2] - s[1]*s[1];
+    const scalar c1 = mag(d2) > VSMALL ? (s[0]*r[1] - s[1]*r[0])/d2 : 0;
+    if (s[0] < 3)
+    {
+        return max(c1, scalar(0))*D;
+    }
+
+    // The parabola: solve [s0 s1 s2; s1 s2 s3; s2 s3 s4] (w0 b1 b2) = r
+    const scalar det =
+        s[0]*(s[2]*s[4] - s[3]*s[3])
+      - s[1]*(s[1]*s[4] - s[3]*s[2])
+      + s[2]*(s[1]*s[3] - s[2]*s[2]);
+    if (mag(det) <= VSMALL)
+    {
+        return max(c1, scalar(0))*D;
+    }
+    const scalar b1 =
+    (
+        s[0]*(r[1]*s[4] - s[3]*r[2])
+      - r[0]*(s[1]*s[4] - s[3]*s[2])
+      + s[2]*(s[1]*r[2] - r[1]*s[2])
+    )/det;
+    const scalar b2 =
+    (
+        s[0]*(s[2]*r[2] - r[1]*s[3])
+      - s[1]*(s[1]*r[2] - r[1]*s[2])
+      + r[0]*(s[1]*s[3] - s[2]*s[2])
+    )/det;
+    if (b2 <= 0)
+    {
+        // A rate that falls is not extrapolated
+        return max(c1, scalar(0))*D;
+    }
+
+    // A rate that grows is extrapolated with its growth damped by
+    // W/(W + D), W the window of the fit: a curvature fitted over a short
+    // window is noise when carried over a long remaining time
+    const scalar W = -xMin;
+    return max(b1, scalar(0))*D + b2*D*D*W/(W + D);
 }
 
 
