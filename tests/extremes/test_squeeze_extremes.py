@@ -251,7 +251,7 @@ def test_viscosity_ratio(tmp_path, foam_env, request, ratio):
     eta = max(1e4, ratio*1.8e-5)
     set_eta(case, eta)
     set_entry(case / "constant" / "squeezeFlowProperties",
-              "viscosityRatioMin", "%g" % (1.0 / ratio))
+              "viscosityRatioMin", "%g" % (1.0 / ratio), nested=True)
     code, log = solve(foam_env, case, timeout=600)
     f = check(request, code, log, case)
     if f is None:
