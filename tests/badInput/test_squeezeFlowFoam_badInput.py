@@ -29,7 +29,8 @@ import shutil
 import pytest
 
 from conftest import REPO, run_app
-from formflow.foamcase import set_entry  # noqa: E402
+from formflow.foamcase import (  # noqa: E402
+    get_entry, read_internal, read_list, set_entry)
 from badInput.test_mapFormingToFlow_badInput import CRASH, fatal_part, \
     tree_hash
 
@@ -58,8 +59,9 @@ def pristine(tmp_path_factory, foam_env):
 
 
 def n_cells(case):
-    text = (case / "constant" / "polyMesh" / "owner").read_text()
-    return int(re.search(r"nCells:\s*(\d+)", text)[1])
+    mesh = case / "constant" / "polyMesh"
+    return 1 + int(max(read_list(mesh / "owner").max(),
+                       read_list(mesh / "neighbour").max()))
 
 
 def set_internal(case, field, values):
@@ -121,9 +123,7 @@ def props(key, value):
 
 def alpha_cells(case):
     """The internal alpha.melt values of the set case, as strings."""
-    text = (case / "0" / "alpha.melt").read_text()
-    return re.search(r"(?s)nonuniform List<scalar>\s*\d+\s*\((.*?)\)",
-                     text)[1].split()
+    return ["%g" % a for a in read_internal(case / "0" / "alpha.melt")]
 
 
 # (id, edit(case), expected message parts, input holds a nan)
@@ -326,8 +326,7 @@ def test_warning_printed_without_verbose(foam_env, pristine, tmp_path):
 def first_step(case):
     """controlDict of a tutorial copy: end after its first step."""
     cdict = case / "system" / "controlDict"
-    dt = float(re.search(r"(?m)^deltaT\s+([^;\s]+);", cdict.read_text())[1])
-    set_entry(cdict, "endTime", dt)
+    set_entry(cdict, "endTime", float(get_entry(cdict, "deltaT")))
 
 
 @pytest.mark.slow
