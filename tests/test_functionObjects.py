@@ -27,7 +27,7 @@ import pytest
 from foamlib import FoamCase, FoamFile
 
 from conftest import REPO, run_app
-from formflow.foamcase import set_entry  # noqa: E402
+from formflow.foamcase import get_entry, set_entry  # noqa: E402
 from formflow.studies import load_dat  # noqa: E402
 
 FILM = REPO / "tutorials" / "squeezeFlow" / "stefanFilm"
@@ -51,8 +51,7 @@ def film_case(root, name):
     shutil.copytree(case / "0.orig", case / "0")
     bmd = case / "system" / "blockMeshDict"
     for key in ["nX", "nGap"]:
-        n = int(re.search(r"(?m)^%s\s+(\d+);" % key, bmd.read_text())[1])
-        set_entry(bmd, key, max(n // 2, 1))
+        set_entry(bmd, key, max(int(get_entry(bmd, key)) // 2, 1))
     cd = case / "system" / "controlDict"
     set_entry(cd, "endTime", END)
     set_entry(cd, "writeInterval", HALF)

@@ -32,7 +32,7 @@ from conftest import REPO, run_app
 
 from formflow import hatGeometry  # noqa: E402
 from formflow import sheetio  # noqa: E402
-from formflow.foamcase import read_internal  # noqa: E402
+from formflow.foamcase import get_entry, read_internal  # noqa: E402
 
 TUTORIAL = REPO / "tutorials" / "hatSection"
 PLOT = REPO / "scripts" / "plotHatSection"
@@ -314,9 +314,9 @@ def test_fine_smoke(tmp_path, foam_env):
 
     # Forming: the whole blank, no plane strain, finite
     log = (fine / "forming" / "log.membraneFormingFoam").read_text()
-    props = (fine / "forming" / "constant" / "membraneProperties") \
-        .read_text()
-    assert not re.search(r"^\s*planeStrainDirection", props, re.M)
+    with pytest.raises(KeyError):
+        get_entry(fine / "forming" / "constant" / "membraneProperties",
+                  "planeStrainDirection")
     steps = int(re.findall(r"(\d+) steps, sheet volume", log)[-1])
     assert steps > 200
     pts, faces, data = sheetio.read_sheet(
