@@ -5,10 +5,12 @@
   with 'File "...", line N: '1e999' is beyond the range of a double'
   (src/common/numberScan), never a sigFpe.
 - An unknown entry of the project's dictionaries (squeezeFlowProperties,
-  pressProperties, membraneProperties, mapFormingToFlowDict,
-  materialCurvesDict, the material card's families and <model>Coeffs)
-  stops naming the entry, the file and the nearest valid entry
-  (src/common/keywordCheck); a user's $variable is not an unknown entry.
+  pressProperties, membraneProperties and its sub-dictionaries heat,
+  tools and each tool, refinement (membraneFormingFoam and refineSheet),
+  massScaling, fibreOrientation, mapFormingToFlowDict, materialCurvesDict,
+  the material card's families and <model>Coeffs) stops naming the entry,
+  the file and the nearest valid entry (src/common/keywordCheck); a user's
+  $variable is not an unknown entry, nor a Function1's <name>Coeffs.
 - Nothing a user wrote is changed: a stop in the first step leaves 0/
   byte for byte as it was and writes <startTime>.failedStart (numbered, a
   second one kept); a second incomplete time is kept as
@@ -37,6 +39,9 @@ import pytest
 from conftest import REPO, run_app, write_foam_dict
 from badInput.test_mapFormingToFlow_badInput import CRASH, fatal_part, \
     forming_case, pristine, tree_hash  # noqa: F401  (pristine: fixture)
+from badInput.test_membraneFormingFoam_badInput import CARD as SHEET_CARD, \
+    MEMBRANE as SHEET, T_FIELD, ZPLATE
+from test_membrane_inflation import plate_stl, square_case
 
 LOCK = ".formFlowFoam.lock"
 SQUEEZE = REPO / "tutorials" / "squeezeFlow" / "stefanPlanar"
@@ -277,6 +282,138 @@ def test_user_variable_is_not_unknown(foam_env, curves_case, tmp_path):
                    log=str(tmp_path / "log.materialCurves"), check=False)
     assert proc.returncode == 0, proc.stdout[-3000:]
     assert not (case / LOCK).exists()
+
+
+# ---------------------------------------------------------------------------
+# Unknown entries of the sub-dictionaries: each checked by its reader
+
+@pytest.fixture(scope="module")
+def sheet_case(tmp_path_factory, foam_env):
+    """The square sheet of test_membraneFormingFoam_badInput (heat, fibres,
+    a plate tool), meshed."""
+    case = square_case(
+        tmp_path_factory.mktemp("sheet"), "case", SHEET, end=0.002,
+        write=0.001, card=SHEET_CARD,
+        tools={"plate.stl": plate_stl(ZPLATE, -1)},
+        fields={"T": T_FIELD % "uniform 433.15"})
+    _premesh(foam_env, case, ["blockMesh", "makeFaMesh"])
+    return case
+
+
+MP = "constant/membraneProperties"
+
+SUB_UNKNOWN = [
+    ("heat_Tiar", "sheet", ["membraneFormingFoam"], MP,
+     r"^heat \{", "heat { Tiar 300;", "Tiar", "Tair"),
+    ("tool_frictoin", "sheet", ["membraneFormingFoam"], MP,
+     r"contactLaw frictionless;", "contactLaw frictionless; frictoin 0.3;",
+     "frictoin", None),
+    ("tool_searchDistanse", "sheet", ["membraneFormingFoam"], MP,
+     r"contactLaw frictionless;",
+     "contactLaw frictionless; searchDistanse 0.01;",
+     "searchDistanse", "searchDistance"),
+    ("tool_displacementCoefs", "sheet", ["membraneFormingFoam"], MP,
+     r"contactLaw frictionless;",
+     "contactLaw frictionless; displacementCoefs { file d.dat; }",
+     "displacementCoefs", "displacementCoeffs"),
+    ("tools_not_a_tool", "sheet", ["membraneFormingFoam"], MP,
+     r"^tools \{", "tools { plte 1;", "plte", "plate"),
+    ("refinement_maxLevle", "sheet", ["membraneFormingFoam"], MP,
+     None, "refinement { maxAngle 10; maxLevle 1; }", "maxLevle",
+     "maxLevel"),
+    ("refineSheet_maxLevle", "sheet", ["refineSheet"], MP,
+     None, "refinement { maxAngle 10; maxLevle 1; }", "maxLevle",
+     "maxLevel"),
+    ("massScaling_deltaTT", "sheet", ["membraneFormingFoam"], MP,
+     None, "massScaling { deltaTT 1e-6; }", "deltaTT", "deltaT"),
+    ("fibreOrientation_deltT", "sheet", ["membraneFormingFoam"], MP,
+     r"^fibreOrientation \{", "fibreOrientation { deltT 1e-3;", "deltT",
+     "deltaT"),
+    ("membrane_pressureCoefs", "sheet", ["membraneFormingFoam"], MP,
+     None, "pressureCoefs { file p.dat; }", "pressureCoefs",
+     "pressureCoeffs"),
+    ("press_velocityCoefs", "squeeze", ["squeezeFlowFoam"],
+     "constant/pressProperties", None, "velocityCoefs { file v.dat; }",
+     "velocityCoefs", "velocityCoeffs"),
+]
+
+
+def _nearest(key, valid):
+    """The first entry of valid at the least edit distance from key (as
+    keywordCheck::nearest)."""
+    def dist(a, b):
+        prev = list(range(len(b) + 1))
+        for i, ca in enumerate(a, 1):
+            cur = [i]
+            for j, cb in enumerate(b, 1):
+                cur.append(min(prev[j] + 1, cur[j - 1] + 1,
+                               prev[j - 1] + (ca != cb)))
+            prev = cur
+        return prev[-1]
+    return min(valid, key=lambda w: dist(key, w))
+
+
+TOOL_ENTRIES = ["file", "contactLaw", "mu", "searchDistance",
+                "heatTransferCoeff", "T", "closed", "displacement",
+                "displacementCoeffs"]
+
+
+@pytest.mark.parametrize("name,which,args,rel,pattern,repl,bad,near",
+                         SUB_UNKNOWN, ids=[u[0] for u in SUB_UNKNOWN])
+def test_unknown_sub_entry(name, which, args, rel, pattern, repl, bad, near,
+                           foam_env, tmp_path, request):
+    case = _copy(request.getfixturevalue(which + "_case"), tmp_path)
+    path = case / rel
+    if pattern is None:
+        _append(path, repl)
+    else:
+        _edit(path, pattern, repl)
+    msg = run_refused(foam_env, case, args, tmp_path)
+    near = near or _nearest(bad, TOOL_ENTRIES)
+    assert "unknown entry '%s'" % bad in msg, msg
+    assert "(did you mean '%s'?)" % near in msg, msg
+    assert pathlib.PurePath(rel).name in msg, msg
+
+
+def _table_file(case, name, rows):
+    (case / "constant" / name).write_text(
+        "(\n%s\n)\n" % "\n".join("    (%s)" % r for r in rows))
+
+
+def test_function1_coeffs_accepted(foam_env, sheet_case, tmp_path):
+    """Valid input is not refused: a Function1 by its type with its
+    <name>Coeffs (pressure tableFile), a tool's closed false, a tool's
+    displacement table, a $variable in a sub-dictionary."""
+    case = _copy(sheet_case, tmp_path)
+    _table_file(case, "p.dat", ["0 0", "0.05 2000"])
+    mp = case / MP
+    _edit(mp, r"^pressure .*;$", 'pressure tableFile;\npressureCoeffs '
+          '{ file "$FOAM_CASE/constant/p.dat"; }')
+    _edit(mp, r"contactLaw frictionless;",
+          "contactLaw frictionless; closed false; "
+          "displacement table ((0 (0 0 0)) (1 (0 0 0)));")
+    _edit(mp, r"^heat \{ nLayers 2;", "myLayers 2;\nheat { nLayers $myLayers;")
+    proc = run_app(foam_env, ["membraneFormingFoam"], case, check=False,
+                   log=str(tmp_path / "log.membraneFormingFoam"),
+                   timeout=300)
+    assert proc.returncode == 0, proc.stdout[-3000:]
+    assert "unknown entry" not in proc.stdout
+
+
+def test_press_function1_coeffs_accepted(foam_env, squeeze_case, tmp_path):
+    """pressProperties: the displacement profile a tableFile with its
+    displacementCoeffs."""
+    case = _copy(squeeze_case, tmp_path)
+    _table_file(case, "d.dat", ["0 0", "1 1e-3"])
+    pp = case / "constant" / "pressProperties"
+    _edit(pp, r"^profile\s+[^;]*;", "profile displacement;")
+    _edit(pp, r"^velocity\s+[^;]*;",
+          'displacement tableFile;\ndisplacementCoeffs '
+          '{ file "$FOAM_CASE/constant/d.dat"; }')
+    proc = run_app(foam_env, ["squeezeFlowFoam"], case, check=False,
+                   log=str(tmp_path / "log.squeezeFlowFoam"), timeout=300)
+    assert proc.returncode == 0, proc.stdout[-3000:]
+    assert "unknown entry" not in proc.stdout
 
 
 # ---------------------------------------------------------------------------

@@ -29,11 +29,12 @@ IOdictionary membraneProperties
 );
 
 // An unknown entry (a typo: dampnig) is an error naming the nearest one;
-// the sub-dictionaries (heat, tools, refinement, ...) are their owners'
-formFlow::keywordCheck::check
-(
-    membraneProperties,
-    {
+// the sub-dictionaries are their readers': heat (sheetHeat), tools
+// (membraneSheet, each tool rigidTool), massScaling (membraneSheet),
+// refinement (sheetRefinement), fibreOrientation (below)
+{
+    wordList valid
+    ({
         // The solver
         "T", "pRef", "heat", "fibreOrientation", "quasiStatic",
         "kineticLimit", "reportInterval", "snapThroughWindow", "refinement",
@@ -42,12 +43,21 @@ formFlow::keywordCheck::check
         "monitorInterval",
         // The sheet (membraneSheet)
         "sheetModel", "thickness", "solidLaw", "solidOnsetX",
-        "clampedPatches", "clampedPointZones", "clampedStretch",
-        "contactOffset", "damping", "deltaTFactor", "maxDeltaT", "gravity",
-        "massScaling", "minStretch", "wrinkling", "wrinklingResidual",
-        "planeStrainDirection", "pressure", "volume", "tools"
-    }
-);
+        "clampedPatches", "clampedPointZones", "contactOffset", "damping",
+        "deltaTFactor", "maxDeltaT", "gravity", "massScaling", "minStretch",
+        "wrinkling", "wrinklingResidual", "planeStrainDirection", "tools"
+    });
+    // The Function1s of the sheet (pressure table (...); or a type with
+    // its pressureCoeffs)
+    valid.append
+    (
+        formFlow::keywordCheck::function1s
+        (
+            {"pressure", "volume", "clampedStretch"}
+        )
+    );
+    formFlow::keywordCheck::check(membraneProperties, valid);
+}
 
 // Start-up validation (issue 17, src/membrane/inputCheck; the time
 // controls before createTime): the entries of membraneProperties, then
@@ -392,6 +402,8 @@ if (membraneProperties.found("fibreOrientation"))
 {
     const dictionary& fibreDict =
         membraneProperties.subDict("fibreOrientation");
+    // An unknown entry (a typo: deltT) is an error naming the nearest one
+    formFlow::keywordCheck::check(fibreDict, {"deltaT", "A0"});
     fibreDeltaT = formFlow::readNonNegativeCoeff(fibreDict, "deltaT", 0);
 
     IOobject AHeader

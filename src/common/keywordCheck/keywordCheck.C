@@ -122,6 +122,21 @@ Foam::word Foam::formFlow::keywordCheck::nearest
 }
 
 
+Foam::wordList Foam::formFlow::keywordCheck::function1s
+(
+    const wordList& names
+)
+{
+    wordList all(2*names.size());
+    forAll(names, i)
+    {
+        all[2*i] = names[i];
+        all[2*i + 1] = names[i] + "Coeffs";
+    }
+    return all;
+}
+
+
 void Foam::formFlow::keywordCheck::check
 (
     const dictionary& dict,

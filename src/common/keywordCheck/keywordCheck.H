@@ -29,6 +29,10 @@ Description
     Entries listed as deprecated are accepted with a warning.  Entries of
     the named sub-dictionaries are left to their owner's check.
 
+    A Function1 entry (pressure table (...);) may bring its <name>Coeffs
+    (function1s lists both); the entries of a Function1 (type, file,
+    values, ...) are left to OpenFOAM.
+
     For a model family of the material card (model plus <model>Coeffs or
     the coefficients inline), checkModel allows model, <model>Coeffs and
     the model's coefficients in the family dictionary, and only the
@@ -67,6 +71,12 @@ public:
 
         //- The entry of valid nearest to key (empty if valid is empty)
         static word nearest(const word& key, const wordList& valid);
+
+        //- The names of Function1 entries with their <name>Coeffs: a
+        //  Function1 given by its type (displacement tableFile;) reads
+        //  its coefficients from <name>Coeffs; one given as a dictionary
+        //  (pressure { type table; ... }) is OpenFOAM's to check
+        static wordList function1s(const wordList& names);
 
         //- Stop at the first entry of dict not in valid (nor deprecated,
         //  which gives a warning)

@@ -21,6 +21,7 @@ License
 #include "equationOfState.H"
 #include "solidStateModel.H"
 #include "coefficients.H"
+#include "keywordCheck.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -322,6 +323,9 @@ void Foam::membraneSheet::makeMasses()
     const dictionary* msDictPtr = dict_.findDict("massScaling");
     if (msDictPtr)
     {
+        // An unknown entry (a typo: deltaTT) is an error
+        formFlow::keywordCheck::check(*msDictPtr, {"deltaT"});
+
         const scalar target =
             formFlow::readPositiveCoeff(*msDictPtr, "deltaT");
 
@@ -1574,6 +1578,18 @@ Foam::membraneSheet::membraneSheet
     const dictionary* toolsDictPtr = dict.findDict("tools");
     if (toolsDictPtr)
     {
+        // Each entry of tools is a tool's sub-dictionary, checked by
+        // rigidTool; an entry that is not one is an error
+        wordList toolNames;
+        for (const entry& e : *toolsDictPtr)
+        {
+            if (e.isDict())
+            {
+                toolNames.append(e.keyword());
+            }
+        }
+        formFlow::keywordCheck::check(*toolsDictPtr, toolNames);
+
         for (const entry& e : *toolsDictPtr)
         {
             if (e.isDict())

@@ -17,6 +17,7 @@ License
 
 #include "rigidTool.H"
 #include "coefficients.H"
+#include "keywordCheck.H"
 #include "triSurfaceTools.H"
 #include "IFstream.H"
 #include "OStringStream.H"
@@ -337,6 +338,25 @@ void Foam::rigidTool::checkSurface
 }
 
 
+Foam::word Foam::rigidTool::checkedName
+(
+    const word& name,
+    const dictionary& dict
+)
+{
+    // The entries read by the constructor and checkSurface (mu with the
+    // Coulomb law only; displacement a Function1)
+    wordList valid
+    ({
+        "file", "contactLaw", "mu", "searchDistance", "heatTransferCoeff",
+        "T", "closed"
+    });
+    valid.append(formFlow::keywordCheck::function1s({"displacement"}));
+    formFlow::keywordCheck::check(dict, valid);
+    return name;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::rigidTool::rigidTool
@@ -346,7 +366,7 @@ Foam::rigidTool::rigidTool
     const Time& runTime
 )
 :
-    name_(name),
+    name_(checkedName(name, dict)),
     surface_
     (
         checkedFile

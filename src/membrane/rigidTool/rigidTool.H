@@ -138,6 +138,10 @@ private:
 
     // Private Member Functions
 
+        //- Check the entries of the tool's sub-dictionary (an unknown
+        //  one, a typo such as frictoin, is an error); returns name
+        static word checkedName(const word& name, const dictionary& dict);
+
         //- Check the STL file before it is read: an ASCII file complete
         //  (every facet whole, the closing endsolid), a binary one of the
         //  size its triangle count declares, not empty; returns file

@@ -20,6 +20,7 @@ License
 #include "thermalProperties.H"
 #include "crystallisationModel.H"
 #include "coefficients.H"
+#include "keywordCheck.H"
 #include "faCFD.H"
 #include "physicoChemicalConstants.H"
 
@@ -51,6 +52,17 @@ Foam::sheetHeat::sheetHeat
     Tplus_(T.primitiveField()),
     Tminus_(T.primitiveField())
 {
+    // An unknown entry of heat (a typo: Tiar) is an error; crystallisation
+    // is read by membraneFormingFoam, which passes the model
+    formFlow::keywordCheck::check
+    (
+        dict,
+        {
+            "nLayers", "deltaT", "hConvection", "Tair", "radiation",
+            "inPlaneConduction", "crystallisation"
+        }
+    );
+
     Info<< "Heat on the sheet: nLayers " << nLayers_
         << ", radiation " << radiation_
         << ", inPlaneConduction " << inPlane_

@@ -17,6 +17,7 @@ License
 
 #include "sheetRefinement.H"
 #include "coefficients.H"
+#include "keywordCheck.H"
 #include "edgeHashes.H"
 #include "HashTable.H"
 #include "mathematicalConstants.H"
@@ -317,6 +318,13 @@ Foam::sheetRefinement::sheetRefinement(const dictionary& dict)
     maxLevel_(formFlow::readCount(dict, "maxLevel", 2, 0)),
     checkInterval_(formFlow::readNonNegativeCoeff(dict, "checkInterval", 0))
 {
+    // An unknown entry (a typo: maxLevle) is an error naming the nearest
+    formFlow::keywordCheck::check
+    (
+        dict,
+        {"maxAngle", "maxLevel", "checkInterval"}
+    );
+
     if (maxLevel_ > 8)
     {
         FatalIOErrorInFunction(dict)

@@ -286,15 +286,18 @@ Foam::press::press(fvMesh& mesh)
     Info<< "Reading the press " << objectPath() << endl;
 
     // An unknown entry (a typo) is an error naming the nearest one
-    formFlow::keywordCheck::check
+    // (the profile displacement or velocity a Function1: its
+    // <name>Coeffs, e.g. velocityCoeffs { file ...; } of a tableFile)
+    wordList valid
+    ({
+        "gapDirection", "lowerTool", "upperTool", "vents", "profile",
+        "finalGap", "maxForce", "forceRelaxation", "pRef", "forceScale"
+    });
+    valid.append
     (
-        *this,
-        {
-            "gapDirection", "lowerTool", "upperTool", "vents", "profile",
-            "displacement", "velocity", "finalGap", "maxForce",
-            "forceRelaxation", "pRef", "forceScale"
-        }
+        formFlow::keywordCheck::function1s({"displacement", "velocity"})
     );
+    formFlow::keywordCheck::check(*this, valid);
 
     if (mag(gapDir_) < SMALL)
     {
