@@ -37,6 +37,7 @@ import time
 import pytest
 
 from conftest import REPO, run_app, write_foam_dict
+from formflow.studies import load_dat
 from badInput.test_mapFormingToFlow_badInput import CRASH, fatal_part, \
     forming_case, pristine, tree_hash  # noqa: F401  (pristine: fixture)
 from badInput.test_membraneFormingFoam_badInput import CARD as SHEET_CARD, \
@@ -414,6 +415,28 @@ def test_press_function1_coeffs_accepted(foam_env, squeeze_case, tmp_path):
                    log=str(tmp_path / "log.squeezeFlowFoam"), timeout=300)
     assert proc.returncode == 0, proc.stdout[-3000:]
     assert "unknown entry" not in proc.stdout
+
+
+def test_press_velocity_table_runs(foam_env, squeeze_case, tmp_path):
+    """pressProperties: a velocity profile given as a table runs (it was a
+    heap corruption, 'free(): invalid pointer': OpenFOAM v1912 integrates a
+    table of zero length at a sample time past its lists) and closes the
+    press as the same constant velocity does, to round-off."""
+    runs = {}
+    for name, velocity in (("constant", "constant 1e-3"),
+                           ("table", "table ((0 1e-3) (1 1e-3))")):
+        case = _copy(squeeze_case, tmp_path / name)
+        _edit(case / "constant" / "pressProperties", r"^velocity\s+[^;]*;",
+              "velocity %s;" % velocity)
+        proc = run_app(foam_env, ["squeezeFlowFoam"], case, check=False,
+                       log=str(tmp_path / ("log." + name)), timeout=300)
+        assert proc.returncode == 0, proc.stdout[-3000:]
+        runs[name] = load_dat(case / "postProcessing" / "pressForce" / "0"
+                              / "pressForce.dat")
+    for key in ("gap", "force"):
+        a, b = runs["constant"][key], runs["table"][key]
+        assert len(a) == len(b) > 0
+        assert abs(b - a).max() <= 1e-9*abs(a).max(), key
 
 
 # ---------------------------------------------------------------------------

@@ -94,6 +94,14 @@ Foam::scalar Foam::press::profileDisplacement(const scalar t) const
         return profile_->value(t);
     }
 
+    // No integral of zero length: OpenFOAM v1912's table integration
+    // (linearInterpolationWeights::integrationWeights) writes past its
+    // lists when both ends fall on one sample time (a heap corruption)
+    if (t <= tStart_)
+    {
+        return 0;
+    }
+
     return profile_->integrate(tStart_, t);
 }
 
