@@ -13,6 +13,7 @@ flat: the end-corrected closed form of python/formflow/stefanTheory.py
 (pressurised length L - c h) is the reference of the refinement study.
 """
 
+import pathlib
 import re
 import shutil
 import sys
@@ -359,11 +360,18 @@ def test_unbounded_run_stops(tmp_path, foam_env):
     log = bad_case(tmp_path, foam_env, edit)
     assert "FOAM FATAL ERROR" in log
     assert "Field U went unbounded" in log
-    m = re.search(r"The last good time (\S+) has been written", log)
+    m = re.search(r'The last good time (\S+) s has been written to "?([^"\n]+)',
+                  log)
     assert m, log[-2000:]
     case = tmp_path / "case"
-    assert (case / m.group(1) / "U").exists()
-    assert (case / m.group(1) / "polyMesh" / "points").exists()
+    kept = pathlib.Path(m.group(2).strip())
+    assert kept.parent == case, kept
+    assert (kept / "U").exists()
+    assert (kept / "polyMesh" / "points").exists()
+    # a stop in the first step keeps the user's start time as it was
+    if float(m.group(1)) == 0:
+        assert kept.name.startswith("0.failedStart"), kept
+        assert not (case / "0" / "polyMesh").exists()
 
 
 # Slow tier: refinement and parallel
