@@ -143,10 +143,11 @@ void Foam::materialCurves::checkEquationOfState
         for (label i = 0; i < nT; ++i)
         {
             const scalar T = gridValue(Tmin, Tmax, nT, i);
+            // A gas has no density at p = 0: zero allowed there only
             checkValue
             (
                 cardDict, "equationOfState", model.type(), "rho",
-                model.rho(p, T), T, p, false
+                model.rho(p, T), T, p, p == 0
             );
             checkValue
             (
