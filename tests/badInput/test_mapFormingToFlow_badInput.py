@@ -273,10 +273,17 @@ def run_bad(foam_env, pristine, tmp_path, args, extra_dict=None,
         write_foam_dict(case / "system" / "mapFormingToFlowDict", extra_dict)
     if setup:
         setup(case)
+    return run_refused(foam_env, ["mapFormingToFlow", *map(str, args)],
+                       case, tmp_path / "log.mapFormingToFlow")
+
+
+def run_refused(foam_env, args, case, log, timeout=120):
+    """Run args in case (the log to log, outside the case) and check what
+    every refusal must show: non-zero exit, FOAM FATAL, no crash, the case
+    byte for byte unchanged; return the output."""
     before = tree_hash(case)
-    proc = run_app(foam_env, ["mapFormingToFlow", *map(str, args)], case,
-                   log=str(tmp_path / "log.mapFormingToFlow"), check=False,
-                   timeout=120)
+    proc = run_app(foam_env, args, case, log=str(log), check=False,
+                   timeout=timeout)
     out = proc.stdout
     assert proc.returncode != 0, out[-3000:]
     assert "FOAM FATAL" in out, out[-3000:]
@@ -286,7 +293,7 @@ def run_bad(foam_env, pristine, tmp_path, args, extra_dict=None,
         assert word not in body, out[-3000:]
     after = tree_hash(case)
     assert after == before, (
-        "the flow case changed: %s"
+        "the case changed: %s"
         % sorted(k for k in set(before) | set(after)
                  if before.get(k) != after.get(k)))
     return out

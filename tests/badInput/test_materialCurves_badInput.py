@@ -19,8 +19,7 @@ import shutil
 import pytest
 
 from conftest import REPO, run_app
-from badInput.test_mapFormingToFlow_badInput import CRASH, fatal_part, \
-    tree_hash
+from badInput.test_mapFormingToFlow_badInput import fatal_part, run_refused
 
 TUTORIAL = REPO / "tutorials" / "materialCurves" / "PA6GF47"
 CARD = REPO / "etc" / "materials" / "PA6GF47"
@@ -118,23 +117,13 @@ def test_bad_input(name, edit, expect, foam_env, pristine, tmp_path):
     case = tmp_path / "case"
     shutil.copytree(pristine, case)
     edit(case)
-    before = tree_hash(case)
-    proc = run_app(foam_env, ["materialCurves", "-noPlot"], case,
-                   log=str(tmp_path / "log.materialCurves"), check=False,
-                   timeout=120)
-    out = proc.stdout
-    assert proc.returncode != 0, out[-3000:]
-    assert "FOAM FATAL" in out, out[-3000:]
-    body = "\n".join(line for line in out.splitlines()
-                     if not line.startswith("trapFpe:"))     # the banner
-    for word in CRASH:
-        assert word not in body, out[-3000:]
+    out = run_refused(foam_env, ["materialCurves", "-noPlot"], case,
+                      tmp_path / "log.materialCurves")
     if "nan" not in name:
         assert not re.search(r"(?i)\bnan\b", out), out[-3000:]
     msg = fatal_part(out)
     for part in expect:
         assert part in msg, (part, msg)
-    assert tree_hash(case) == before
 
 
 def test_case_count():

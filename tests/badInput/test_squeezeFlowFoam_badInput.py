@@ -31,8 +31,7 @@ import pytest
 from conftest import REPO, run_app
 from formflow.foamcase import (  # noqa: E402
     get_entry, read_internal, read_list, set_entry)
-from badInput.test_mapFormingToFlow_badInput import CRASH, fatal_part, \
-    tree_hash
+from badInput.test_mapFormingToFlow_badInput import fatal_part, run_refused
 
 TUTORIALS = REPO / "tutorials" / "squeezeFlow"
 BASE = TUTORIALS / "nonIsothermal"
@@ -226,22 +225,7 @@ def run_bad(foam_env, case, log):
     """Run squeezeFlowFoam in case (its log to log, outside the case);
     return the output after checking the common demands: non-zero exit,
     FOAM FATAL, no crash, the case byte for byte unchanged."""
-    before = tree_hash(case)
-    proc = run_app(foam_env, ["squeezeFlowFoam"], case, log=str(log),
-                   check=False, timeout=120)
-    out = proc.stdout
-    assert proc.returncode != 0, out[-3000:]
-    assert "FOAM FATAL" in out, out[-3000:]
-    body = "\n".join(line for line in out.splitlines()
-                     if not line.startswith("trapFpe:"))     # the banner
-    for word in CRASH:
-        assert word not in body, out[-3000:]
-    after = tree_hash(case)
-    assert after == before, (
-        "the case changed: %s"
-        % sorted(k for k in set(before) | set(after)
-                 if before.get(k) != after.get(k)))
-    return out
+    return run_refused(foam_env, ["squeezeFlowFoam"], case, log)
 
 
 @pytest.mark.parametrize("name,edit,expect,has_nan", CASES,

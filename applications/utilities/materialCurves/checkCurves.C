@@ -86,18 +86,6 @@ void checkPositive
     }
 }
 
-
-Foam::scalar gridValue
-(
-    const Foam::scalar lo,
-    const Foam::scalar hi,
-    const Foam::label n,
-    const Foam::label i
-)
-{
-    return (i == n - 1) ? hi : lo + (hi - lo)*i/(n - 1);
-}
-
 } // End anonymous namespace
 
 

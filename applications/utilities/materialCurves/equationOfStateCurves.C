@@ -40,26 +40,6 @@ Description
 #include "OFstream.H"
 #include "scalarList.H"
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-//- Temperature i of the uniform grid Tmin..Tmax of n points [K]
-inline Foam::scalar gridT
-(
-    const Foam::scalar Tmin,
-    const Foam::scalar Tmax,
-    const Foam::label n,
-    const Foam::label i
-)
-{
-    return (i == n - 1) ? Tmax : Tmin + (Tmax - Tmin)*i/(n - 1);
-}
-
-} // End anonymous namespace
-
-
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
 void Foam::materialCurves::writeEquationOfState
@@ -98,7 +78,7 @@ void Foam::materialCurves::writeEquationOfState
         {
             for (label i = 0; i < nT; ++i)
             {
-                const scalar T = gridT(Tmin, Tmax, nT, i);
+                const scalar T = gridValue(Tmin, Tmax, nT, i);
 
                 os  << p << ',' << T << ','
                     << model.rho(p, T) << ','
@@ -134,7 +114,7 @@ void Foam::materialCurves::writeEquationOfState
         {
             for (label i = 0; i < nT; ++i)
             {
-                const scalar T = gridT(Tmin, Tmax, nT, i);
+                const scalar T = gridValue(Tmin, Tmax, nT, i);
 
                 // Both states on the melt branch, so that J = v/v0(T)
                 if (model.isMelt(p, T) && model.isMelt(0, T))

@@ -55,6 +55,18 @@ class hyperelasticLaw;
 namespace materialCurves
 {
 
+//- Point i of the uniform grid lo..hi of n points (hi exactly at the end)
+inline scalar gridValue
+(
+    const scalar lo,
+    const scalar hi,
+    const label n,
+    const label i
+)
+{
+    return (i == n - 1) ? hi : lo + (hi - lo)*i/(n - 1);
+}
+
 //- Stop with a FatalIOError naming the card's family, T and p where the
 //  density or compressibility is negative or not finite over the grid of
 //  the curves (dict); before any file is written
