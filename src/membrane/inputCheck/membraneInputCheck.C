@@ -16,10 +16,10 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "membraneInputCheck.H"
+#include "fibreOrientationModel.H"
 #include "Function1.H"
 #include "primitiveEntry.H"
 #include "IFstream.H"
-#include "mathematicalConstants.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * * * Static Data * * * * * * * * * * * * * * * //
@@ -172,26 +172,6 @@ void checkVectorFunction
                 << " s is not finite" << exit(FatalIOError);
         }
     }
-}
-
-//- Smallest eigenvalue of a symmetric tensor: the trigonometric solution
-//  of the characteristic cubic, robust for repeated and zero eigenvalues
-//  (OpenFOAM's eigenValues stops on some of those)
-scalar smallestEigenvalue(const symmTensor& a)
-{
-    const scalar p1 = sqr(a.xy()) + sqr(a.xz()) + sqr(a.yz());
-    if (p1 <= 0)
-    {
-        return min(a.xx(), min(a.yy(), a.zz()));
-    }
-    const scalar q = tr(a)/3;
-    const scalar p2 =
-        sqr(a.xx() - q) + sqr(a.yy() - q) + sqr(a.zz() - q) + 2*p1;
-    const scalar p = Foam::sqrt(p2/6);
-    const symmTensor b((a - q*symmTensor::I)/p);
-    const scalar r = max(-1.0, min(1.0, det(b)/2));
-    const scalar phi = Foam::acos(r)/3;
-    return q + 2*p*Foam::cos(phi + 2*constant::mathematical::pi/3);
 }
 
 } // End anonymous namespace
@@ -449,7 +429,8 @@ void Foam::membraneInputCheck::checkOrientation
         }
         else
         {
-            const scalar evMin = smallestEigenvalue(a);
+            const scalar evMin =
+                fibreOrientationModel::principalValues(a).x();
             if (evMin < -tol)
             {
                 reason =

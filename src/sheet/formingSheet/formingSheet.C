@@ -16,8 +16,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "formingSheet.H"
+#include "fibreOrientationModel.H"
 #include "error.H"
-#include "mathematicalConstants.H"
 
 #include <cmath>
 
@@ -55,29 +55,6 @@ static label firstNotFinite(const Field<Type>& fld)
     return -1;
 }
 
-
-//- The eigenvalues of a symmetric tensor, descending, by the trigonometric
-//  solution of the characteristic cubic (also for repeated eigenvalues,
-//  where Foam::eigenValues can fail)
-static vector symmEigenValues(const symmTensor& A)
-{
-    const scalar q = tr(A)/3;
-    const scalar p1 = sqr(A.xy()) + sqr(A.xz()) + sqr(A.yz());
-    const scalar p2 =
-        sqr(A.xx() - q) + sqr(A.yy() - q) + sqr(A.zz() - q) + 2*p1;
-    const scalar p = Foam::sqrt(p2/6);
-    if (p <= VSMALL)
-    {
-        return vector(q, q, q);
-    }
-    const symmTensor B((A - q*symmTensor::I)/p);
-    const scalar r = min(max(0.5*det(B), scalar(-1)), scalar(1));
-    const scalar phi = Foam::acos(r)/3;
-    const scalar e1 = q + 2*p*Foam::cos(phi);
-    const scalar e3 =
-        q + 2*p*Foam::cos(phi + constant::mathematical::twoPi/3);
-    return vector(e1, 3*q - e1 - e3, e3);
-}
 
 } // End namespace Foam
 
@@ -281,7 +258,8 @@ void Foam::formingSheet::checkRanges() const
                 << facei << " has trace " << trA << " (1 expected within "
                 << tensorTolerance << "): A = " << A << exit(FatalError);
         }
-        const vector lambda = symmEigenValues(A);
+        // Ascending; Foam::eigenValues can fail on repeated ones
+        const vector lambda = fibreOrientationModel::principalValues(A);
         if (cmptMin(lambda) < -tensorTolerance)
         {
             FatalErrorInFunction
