@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "membraneSheet.H"
+#include "sheetState.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -201,7 +202,7 @@ void Foam::membraneSheet::readState(const dictionary& state)
 {
     auto read2D = [&](const word& key, List<symmTensor2D>& S)
     {
-        const vectorField v(state.get<vectorField>(key));
+        const vectorField v(sheetState::get<vectorField>(state, key));
         S.setSize(v.size());
         forAll(v, i)
         {
@@ -210,7 +211,7 @@ void Foam::membraneSheet::readState(const dictionary& state)
     };
 
     // The reference configuration must be the one of the state
-    const pointField X0(state.get<pointField>("X0"));
+    const pointField X0(sheetState::get<pointField>(state, "X0"));
     if (X0.size() != X0_.size() || max(mag(X0 - X0_)) > 1e-9*max(mag(X0_)))
     {
         FatalIOErrorInFunction(state)
@@ -223,45 +224,46 @@ void Foam::membraneSheet::readState(const dictionary& state)
     // and the volumes are recomputed from the positions (below)
     const bool refined = state.getOrDefault<bool>("refined", false);
 
-    nSteps_ = state.get<label>("nSteps");
-    dtOld_ = state.get<scalar>("dtOld");
-    p_ = state.get<scalar>("p");
-    externalWork_ = state.get<scalar>("externalWork");
-    internalEnergy_ = state.get<scalar>("internalEnergy");
-    kineticEnergy_ = state.get<scalar>("kineticEnergy");
-    dissipatedEnergy_ = state.get<scalar>("dissipatedEnergy");
-    dissipationPending_ = state.get<scalar>("dissipationPending");
-    viscousPower_ = state.get<scalar>("viscousPower");
-    contactWork_ = state.get<scalar>("contactWork");
+    nSteps_ = sheetState::get<label>(state, "nSteps");
+    dtOld_ = sheetState::get<scalar>(state, "dtOld");
+    p_ = sheetState::get<scalar>(state, "p");
+    externalWork_ = sheetState::get<scalar>(state, "externalWork");
+    internalEnergy_ = sheetState::get<scalar>(state, "internalEnergy");
+    kineticEnergy_ = sheetState::get<scalar>(state, "kineticEnergy");
+    dissipatedEnergy_ = sheetState::get<scalar>(state, "dissipatedEnergy");
+    dissipationPending_ = sheetState::get<scalar>(state, "dissipationPending");
+    viscousPower_ = sheetState::get<scalar>(state, "viscousPower");
+    contactWork_ = sheetState::get<scalar>(state, "contactWork");
     if (!refined)
     {
-        enclosedVolume_ = state.get<scalar>("enclosedVolume");
-        referenceVolume_ = state.get<scalar>("referenceVolume");
+        enclosedVolume_ = sheetState::get<scalar>(state, "enclosedVolume");
+        referenceVolume_ = sheetState::get<scalar>(state, "referenceVolume");
     }
-    x_ = state.get<pointField>("x");
-    v_ = state.get<vectorField>("v");
+    x_ = sheetState::get<pointField>(state, "x");
+    v_ = sheetState::get<vectorField>(state, "v");
     if (!refined)
     {
-        fInt_ = state.get<vectorField>("fInt");
-        fExt_ = state.get<vectorField>("fExt");
-        nodeArea_ = state.get<vectorField>("nodeArea");
+        fInt_ = sheetState::get<vectorField>(state, "fInt");
+        fExt_ = sheetState::get<vectorField>(state, "fExt");
+        nodeArea_ = sheetState::get<vectorField>(state, "nodeArea");
     }
-    nodeTool_ = state.get<labelList>("nodeTool");
-    stickPosition_ = state.get<vectorField>("stickPosition");
-    nodeContactTime_ = state.get<scalarField>("nodeContactTime");
-    nodeContactNormal_ = state.get<vectorField>("nodeContactNormal");
+    nodeTool_ = sheetState::get<labelList>(state, "nodeTool");
+    stickPosition_ = sheetState::get<vectorField>(state, "stickPosition");
+    nodeContactTime_ = sheetState::get<scalarField>(state, "nodeContactTime");
+    nodeContactNormal_ = sheetState::get<vectorField>(state, "nodeContactNormal");
     if (!refined)
     {
         read2D("triC", triC_);
         read2D("triS", triS_);
-        triEta_ = state.get<scalarField>("triEta");
+        triEta_ = sheetState::get<scalarField>(state, "triEta");
     }
-    faceT_ = state.get<scalarField>("faceT");
-    faceX_ = state.get<scalarField>("faceX");
+    faceT_ = sheetState::get<scalarField>(state, "faceT");
+    faceX_ = sheetState::get<scalarField>(state, "faceX");
+    // Older states lack them
     if (state.found("faceFrozen"))
     {
-        faceFrozen_ = state.get<boolList>("faceFrozen");
-        faceFmolten_ = state.get<tensorField>("faceFmolten");
+        faceFrozen_ = sheetState::get<boolList>(state, "faceFrozen");
+        faceFmolten_ = sheetState::get<tensorField>(state, "faceFmolten");
     }
 
     if

@@ -21,6 +21,7 @@ License
 #include "crystallisationModel.H"
 #include "coefficients.H"
 #include "keywordCheck.H"
+#include "sheetState.H"
 #include "faCFD.H"
 #include "physicoChemicalConstants.H"
 
@@ -440,10 +441,10 @@ void Foam::sheetHeat::writeState(Ostream& os) const
 
 void Foam::sheetHeat::readState(const dictionary& state)
 {
-    pending_ = state.get<scalar>("heatPending");
+    pending_ = sheetState::get<scalar>(state, "heatPending");
     meanXValid_ = false;
-    const scalarField T(state.get<scalarField>("heatLayerT"));
-    const scalarField theta(state.get<scalarField>("heatTheta"));
+    const scalarField T(sheetState::get<scalarField>(state, "heatLayerT"));
+    const scalarField theta(sheetState::get<scalarField>(state, "heatTheta"));
     if (T.size() != T_.size() || theta.size() != theta_.size())
     {
         FatalIOErrorInFunction(state)
@@ -453,8 +454,8 @@ void Foam::sheetHeat::readState(const dictionary& state)
     }
     T_ = T;
     theta_ = theta;
-    Tplus_ = state.get<scalarField>("heatTplus");
-    Tminus_ = state.get<scalarField>("heatTminus");
+    Tplus_ = sheetState::get<scalarField>(state, "heatTplus");
+    Tminus_ = sheetState::get<scalarField>(state, "heatTminus");
 }
 
 
