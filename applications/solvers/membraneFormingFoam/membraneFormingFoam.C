@@ -51,6 +51,10 @@ Description
 #include "membraneSheet.H"
 #include "membraneInputCheck.H"
 #include "sheetHeat.H"
+#include "sheetHeatFields.H"
+#include "sheetFibres.H"
+#include "formingMonitors.H"
+#include "sheetState.H"
 #include "thermalProperties.H"
 #include "crystallisationModel.H"
 #include "fibreOrientationModel.H"
@@ -135,24 +139,20 @@ int main(int argc, char *argv[])
                 << exit(FatalError);
         }
 
-        if (heatPtr.valid())
+        if (heat.valid())
         {
-            heatPtr->advance(dt, sheet, aMesh, TPtr());
-            sheet.setFaceTemperature(heatPtr->meanT());
-            if (sheetCrystallises)
-            {
-                sheet.setFaceCrystallinity(heatPtr->meanX());
-            }
+            heat.advance(dt, sheet, aMesh);
+        }
+        if (fibresPtr.valid())
+        {
+            fibresPtr->advance(sheet, dt);
         }
 
-        #include "AEqn.H"
-
-        #include "quasiStaticCheck.H"
-        #include "snapThroughCheck.H"
+        monitors.check(sheet, runTime);
 
         // Every step: the estimator keeps a thinned history of its own
         progress.update(runTime.value());
-        if (nSteps % reportInterval == 0)
+        if (monitors.reportDue())
         {
             Info<< "Time = " << runTime.timeName()
                 << "  deltaT = " << dt
@@ -171,20 +171,9 @@ int main(int argc, char *argv[])
         {
             // Never keep a diverged state: check it before the write
             string bad(sheet.checkState());
-            if (bad.empty() && heatPtr.valid())
+            if (bad.empty() && heat.valid())
             {
-                const scalarField Tm(heatPtr->meanT());
-                forAll(Tm, facei)
-                {
-                    if (!std::isfinite(Tm[facei]) || !(Tm[facei] > 0))
-                    {
-                        bad =
-                            "face " + Foam::name(facei)
-                          + " has the temperature "
-                          + Foam::name(Tm[facei]) + " K";
-                        break;
-                    }
-                }
+                bad = heat.checkState();
             }
             if (bad.size())
             {
@@ -208,19 +197,13 @@ int main(int argc, char *argv[])
                 contact,
                 contactTime
             );
-            if (heatPtr.valid())
+            if (heat.valid())
             {
-                heatPtr->updateFields
-                (
-                    TPtr(),
-                    TplusPtr(),
-                    TminusPtr(),
-                    XPtr()
-                );
+                heat.updateFields();
             }
-            if (APtr.valid())
+            if (fibresPtr.valid())
             {
-                APtr().correctBoundaryConditions();
+                fibresPtr->correctBoundaryConditions();
             }
             Emolten.primitiveFieldRef() = sheet.faceMoltenStrain();
             Emolten.correctBoundaryConditions();
@@ -239,13 +222,7 @@ int main(int argc, char *argv[])
     }
 
     // Not at a refinement event: the run continues after refineSheet
-    if (quasiStatic && overKineticLimit && !refinementEvent)
-    {
-        WarningInFunction
-            << "Run declared quasiStatic, but it ended with the kinetic"
-            << " energy above " << kineticLimit << " of the internal energy"
-            << endl;
-    }
+    monitors.end(refinementEvent);
 
     Info<< nl << nSteps << " steps, "
         << nSteps*sheet.nElements()

@@ -23,26 +23,22 @@ Description
     result.setField("h", h.primitiveField());
     result.setField("Emolten", Emolten.primitiveField());
 
-    if (heatPtr.valid())
+    if (heat.valid())
     {
-        result.setField("T", heatPtr->meanT()());
+        result.setField("T", heat.heat().meanT()());
         result.setTlayers
         (
-            heatPtr->thicknessProfile(heatPtr->nLayers() + 1)
+            heat.heat().thicknessProfile(heat.heat().nLayers() + 1)
         );
         if (material.has("crystallisation"))
         {
-            result.setField("theta", heatPtr->meanTheta()());
+            result.setField("theta", heat.heat().meanTheta()());
         }
     }
-    else if (TPtr.valid())
-    {
-        result.setField("T", TPtr().primitiveField());
-    }
 
-    if (APtr.valid())
+    if (fibresPtr.valid())
     {
-        result.setField("A", APtr().primitiveField());
+        result.setField("A", fibresPtr->A().primitiveField());
     }
 
     result.write

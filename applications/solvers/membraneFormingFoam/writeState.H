@@ -9,8 +9,9 @@
 
 // Restart state at a write time: <time>/uniform/membraneState, in full
 // precision (the sheet, the heat layers, the fibre orientation and the
-// solver's counters), written to a temporary file and renamed, so that a
-// run killed while writing leaves no state (see createFields.H)
+// solver's monitors: each owner's entries, see sheetState), written to a
+// temporary file and renamed, so that a run killed while writing leaves no
+// state (see createFields.H)
 {
     const fileName dir(runTime.timePath()/"uniform");
     mkDir(dir);
@@ -20,24 +21,15 @@
         os  << "// membraneFormingFoam restart state at time "
             << runTime.timeName() << nl;
         sheet.writeState(os);
-        if (heatPtr.valid())
+        if (heat.valid())
         {
-            heatPtr->writeState(os);
+            heat.writeState(os);
         }
-        if (APtr.valid())
+        if (fibresPtr.valid())
         {
-            os.writeEntry("A", APtr().primitiveField());
-            os.writeEntry("FOld", FOld);
-            os.writeEntry("fibrePending", fibrePending);
+            fibresPtr->writeState(os);
         }
-        os.writeEntry("steps", nSteps);
-        os.writeEntry("snapV0", snapV0);
-        os.writeEntry("snapP0", snapP0);
-        os.writeEntry("snapT0", snapT0);
-        os.writeEntry("snapKmax", snapKmax);
-        os.writeEntry("snapReported", snapReported);
-        os.writeEntry("snapArmed", snapArmed);
-        os.writeEntry("overKineticLimit", overKineticLimit);
+        monitors.writeState(os);
     }
     mv(dir/"membraneState.tmp", dir/"membraneState");
 }

@@ -20,6 +20,7 @@ License
 #include "Function1.H"
 #include "primitiveEntry.H"
 #include "IFstream.H"
+#include "keywordCheck.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * * * Static Data * * * * * * * * * * * * * * * //
@@ -277,6 +278,40 @@ void Foam::membraneInputCheck::checkTemperatureEntry
             << " (entry plausibleT of membraneProperties overrides the "
             << "range)" << exit(FatalIOError);
     }
+}
+
+
+void Foam::membraneInputCheck::checkKeywords
+(
+    const dictionary& membraneProperties
+)
+{
+    wordList valid
+    ({
+        // The solver and its monitors (formingMonitors), the heat
+        // (sheetHeatFields), fibres (sheetFibres), refinement
+        // (sheetRefinement)
+        "T", "pRef", "heat", "fibreOrientation", "quasiStatic",
+        "kineticLimit", "reportInterval", "snapThroughWindow", "refinement",
+        "plausibleT",
+        // Ignored with a warning (the membraneMonitor functionObject)
+        "monitorInterval",
+        // The sheet (membraneSheet)
+        "sheetModel", "thickness", "solidLaw", "solidOnsetX",
+        "clampedPatches", "clampedPointZones", "contactOffset", "damping",
+        "deltaTFactor", "maxDeltaT", "gravity", "massScaling", "minStretch",
+        "wrinkling", "wrinklingResidual", "planeStrainDirection", "tools"
+    });
+    // The Function1s of the sheet (pressure table (...); or a type with
+    // its pressureCoeffs)
+    valid.append
+    (
+        formFlow::keywordCheck::function1s
+        (
+            {"pressure", "volume", "clampedStretch"}
+        )
+    );
+    formFlow::keywordCheck::check(membraneProperties, valid);
 }
 
 

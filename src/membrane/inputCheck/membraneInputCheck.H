@@ -57,6 +57,13 @@ extern const scalar orientationTolerance;
 //  before the Time is constructed
 void checkTimeControls(const fileName& caseDir);
 
+//- The keywords of membraneProperties: an unknown entry (a typo: dampnig)
+//  is an error naming the nearest one.  The sub-dictionaries are their
+//  readers': heat (sheetHeat), tools (membraneSheet, each tool
+//  rigidTool), massScaling (membraneSheet), refinement (sheetRefinement),
+//  fibreOrientation (sheetFibres)
+void checkKeywords(const dictionary& membraneProperties);
+
 //- The plausible temperature range: entry plausibleT (Tmin Tmax) of
 //  membraneProperties, else (TminDefault TmaxDefault)
 Vector2D<scalar> plausibleT(const dictionary& membraneProperties);
