@@ -231,7 +231,8 @@ void Foam::membraneSheet::readState(const dictionary& state)
     internalEnergy_ = sheetState::get<scalar>(state, "internalEnergy");
     kineticEnergy_ = sheetState::get<scalar>(state, "kineticEnergy");
     dissipatedEnergy_ = sheetState::get<scalar>(state, "dissipatedEnergy");
-    dissipationPending_ = sheetState::get<scalar>(state, "dissipationPending");
+    dissipationPending_ =
+        sheetState::get<scalar>(state, "dissipationPending");
     viscousPower_ = sheetState::get<scalar>(state, "viscousPower");
     contactWork_ = sheetState::get<scalar>(state, "contactWork");
     if (!refined)
@@ -250,7 +251,8 @@ void Foam::membraneSheet::readState(const dictionary& state)
     nodeTool_ = sheetState::get<labelList>(state, "nodeTool");
     stickPosition_ = sheetState::get<vectorField>(state, "stickPosition");
     nodeContactTime_ = sheetState::get<scalarField>(state, "nodeContactTime");
-    nodeContactNormal_ = sheetState::get<vectorField>(state, "nodeContactNormal");
+    nodeContactNormal_ =
+        sheetState::get<vectorField>(state, "nodeContactNormal");
     if (!refined)
     {
         read2D("triC", triC_);
