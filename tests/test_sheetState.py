@@ -140,3 +140,23 @@ def test_entry_of_a_model_switched_off_refused(tmp_path, foam_env):
                             props.read_text()))
     proc = restart_from(foam_env, case, DATA / "0.01", check=False)
     refused(proc, "A")
+
+
+def test_refineSheet_refuses_unknown_entry(tmp_path, foam_env):
+    """refineSheet maps every entry through its owner: an entry no owner
+    claims is refused, naming it and the file, before anything is
+    written."""
+    case = make_case(tmp_path, "refine", foam_env)
+    props = case / "constant" / "membraneProperties"
+    props.write_text(props.read_text()
+                     + "refinement { maxAngle 1; maxLevel 1; }\n")
+    time_dir = case / "0.01"
+    shutil.copytree(DATA / "0.01", time_dir)
+    state = time_dir / "uniform" / "membraneState"
+    state.write_text(state_text() + "\nbogusEntry 1;\n")
+    points = (time_dir / "polyMesh" / "points").read_text()
+    proc = run_app(foam_env, ["refineSheet", "-latestTime"], case,
+                   check=False)
+    refused(proc, "bogusEntry")
+    assert (time_dir / "polyMesh" / "points").read_text() == points
+    assert not (time_dir / "polyMesh" / "faces").exists()

@@ -127,6 +127,7 @@ int main(int argc, char *argv[])
     {
         IFstream is(stateFile);
         state.read(is);
+        state.name() = is.name();
     }
 
     // A diverged or incomplete source time is refused (issue 17): every
