@@ -198,7 +198,7 @@ areaScalarField contactTime
     dimensionedScalar("never", dimTime, -1)
 );
 
-// The sheet model picks the card's families it needs
+// The sheet model, for the checks of the solver
 const membraneSheet::sheetModelType sheetModel =
     membraneSheet::sheetModelNames.getOrDefault
     (
@@ -253,44 +253,20 @@ if (restartStatePtr.valid())
         restartStatePtr().get<scalarField>("h0");
 }
 
-// The solid part of the blend: the card's hyperelastic or solidState
-// family
-const membraneSheet::solidLawType solidLaw =
-    membraneSheet::solidLawNames.getOrDefault
-    (
-        "solidLaw",
-        membraneProperties,
-        membraneSheet::solidLawType::hyperelastic
-    );
-
+// The sheet's law (entry sheetModel) and thickness model take the card's
+// families they need
 membraneSheet sheet
 (
     mesh,
     aMesh,
     membraneProperties,
-    sheetModel != membraneSheet::sheetModelType::viscous
- && solidLaw == membraneSheet::solidLawType::hyperelastic
-  ? &material.hyperelastic() : nullptr,
-    sheetModel != membraneSheet::sheetModelType::hyperelastic
-  ? &material.viscosity() : nullptr,
+    material,
     sheetRho,
     sheetT,
     sheetP,
     restartStatePtr.valid() ? h0Restart : h,
     restartStatePtr.valid() ? &restartStatePtr() : nullptr
 );
-
-// The card's equation of state: the thickness of the molten sheet
-// (entry thickness equationOfState)
-sheet.setEquationOfState(material.eos());
-if
-(
-    sheetModel == membraneSheet::sheetModelType::blend
- && solidLaw == membraneSheet::solidLawType::solidState
-)
-{
-    sheet.setSolidState(material.solidState());
-}
 
 // Molten-state Green-Lagrange strain of every face (frozen at the onset
 // of crystallisation, see membraneSheet::faceMoltenStrain)

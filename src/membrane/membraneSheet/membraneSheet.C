@@ -16,10 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "membraneSheet.H"
-#include "hyperelasticLaw.H"
-#include "viscosityLaw.H"
-#include "equationOfState.H"
-#include "solidStateModel.H"
+#include "polymerMaterial.H"
 #include "coefficients.H"
 #include "keywordCheck.H"
 #include <cmath>
@@ -37,20 +34,6 @@ Foam::membraneSheet::sheetModelNames
     { sheetModelType::hyperelastic, "hyperelastic" },
     { sheetModelType::viscous, "viscous" },
     { sheetModelType::blend, "blend" },
-});
-
-const Foam::Enum<Foam::membraneSheet::thicknessModelType>
-Foam::membraneSheet::thicknessModelNames
-({
-    { thicknessModelType::incompressible, "incompressible" },
-    { thicknessModelType::equationOfState, "equationOfState" },
-});
-
-const Foam::Enum<Foam::membraneSheet::solidLawType>
-Foam::membraneSheet::solidLawNames
-({
-    { solidLawType::hyperelastic, "hyperelastic" },
-    { solidLawType::solidState, "solidState" },
 });
 
 const Foam::Enum<Foam::membraneSheet::contactOffsetType>
@@ -343,53 +326,25 @@ void Foam::membraneSheet::makeMasses()
             const scalar Lmax =
                 max(mag(x2 - x1), max(mag(x3 - x2), mag(x1 - x3)));
             const scalar L = 2*triA0_[t]/Lmax;
-            // The melt's zero-shear viscosity at the initial temperature
+            // The law's viscosity at rest at the initial temperature
             // (the sheet is molten at the start: X = 0, J = 1)
-            if (viscosity_)
-            {
-                triEta_[t] =
-                    viscosity_->eta(faceT_[triFace_[t]], 0, pRef_);
-            }
-            const scalar dte = alpha_*elementDeltaT(t, L, 1, 1, rho_);
+            const membraneLaw::facePoint f(lawPoint(triFace_[t]));
+            const scalar eta0 = law_->restViscosity(f);
+            const scalar dte =
+                alpha_*law_->deltaT(f, L, 1, 1, rho_, eta0, damping_);
             const scalar mt = rho_*triWeight_[t]*triA0_[t]*triH0_[t];
             m0 += mt;
             dtMin = min(dtMin, dte);
 
             if (dte < target)
             {
-                if (viscosity_)
-                {
-                    // The density of the target step: dt_e rises with
-                    // rho (as rho in the viscous limit, as sqrt(rho) in
-                    // the elastic one), bisection in log(rho)
-                    scalar lo = rho_;
-                    scalar hi = rho_*sqr(target/dte);
-                    while (alpha_*elementDeltaT(t, L, 1, 1, hi) < target)
-                    {
-                        hi *= 2;
-                    }
-                    for (label iter = 0; iter < 100; ++iter)
-                    {
-                        const scalar mid = Foam::sqrt(lo*hi);
-                        if (alpha_*elementDeltaT(t, L, 1, 1, mid) < target)
-                        {
-                            lo = mid;
-                        }
-                        else
-                        {
-                            hi = mid;
-                        }
-                    }
-                    triRho_[t] = hi;
-                }
-                else
-                {
-                    triRho_[t] = rho_*sqr(target/dte);
-                }
+                triRho_[t] = law_->scaledDensity
+                (
+                    f, L, rho_, eta0, damping_, alpha_, target, dte
+                );
                 added += (triRho_[t] - rho_)*mt/rho_;
                 ++nScaled;
             }
-            triEta_[t] = 0;
         }
 
         Info<< "Mass scaling to deltaT " << target << " s (smallest "
@@ -414,257 +369,21 @@ void Foam::membraneSheet::makeMasses()
 }
 
 
-void Foam::membraneSheet::stress
+Foam::membraneLaw::facePoint Foam::membraneSheet::lawPoint
 (
-    const symmTensor2D& C,
-    const label facei,
-    symmTensor2D& S,
-    scalar& W
+    const label facei
 ) const
 {
-    // Principal values c1 >= c2 of C and the angle of the first direction
-    const scalar m = 0.5*(C.xx() + C.yy());
-    const scalar hd = 0.5*(C.xx() - C.yy());
-    const scalar r = Foam::sqrt(sqr(hd) + sqr(C.xy()));
-    const scalar c1 = m + r;
-    const scalar c2 = m - r;
-
-    if (!(c2 > minStretchSqr_))
+    return membraneLaw::facePoint
     {
-        FatalErrorInFunction
-            << "Element of face " << facei << " collapsed at time "
-            << mesh_.time().timeName() << ": principal stretches "
-            << Foam::sqrt(max(c1, 0)) << ", " << Foam::sqrt(max(c2, 0))
-            << " (in-plane compression with wrinkling off, or a step too "
-            << "large: see entries wrinkling and deltaTFactor of "
-            << dict_.name() << ")" << exit(FatalError);
-    }
-
-    const scalar l1 = Foam::sqrt(c1);
-    scalar l2 = Foam::sqrt(c2);
-
-    scalar s1 = 0;
-    scalar s2 = 0;
-    law_->principalCauchy(l1, l2, s1, s2);
-
-    const scalar theta = 0.5*Foam::atan2(C.xy(), hd);
-    const scalar c = Foam::cos(theta);
-    const scalar sn = Foam::sin(theta);
-
-    if (wrinkling_ && s2 < 0)
-    {
-        // The full (compressive) state, kept with the weight
-        // wrinklingResidual so that a wrinkled triangle cannot collapse
-        const scalar beta = wrinklingResidual_;
-        const scalar Wfull = law_->W(l1, l2);
-        const scalar S1f = s1/c1;
-        const scalar S2f = s2/c2;
-
-        if (l1 <= 1)
-        {
-            // Slack: no stress but the residual
-            W = beta*Wfull;
-            S = beta*symmTensor2D
-            (
-                S1f*c*c + S2f*sn*sn,
-                (S1f - S2f)*c*sn,
-                S1f*sn*sn + S2f*c*c
-            );
-            return;
-        }
-
-        // Wrinkled: uniaxial tension at the natural width l2*, where
-        // sigma2(l1, l2*) = 0, between l2 (sigma2 < 0) and l1 (the
-        // equibiaxial state, sigma2 > 0 for l1 > 1)
-        scalar lo = l2;
-        scalar hi = l1;
-        for (label iter = 0; iter < 60; ++iter)
-        {
-            const scalar mid = 0.5*(lo + hi);
-            scalar t1, t2;
-            law_->principalCauchy(l1, mid, t1, t2);
-            if (t2 < 0)
-            {
-                lo = mid;
-            }
-            else
-            {
-                hi = mid;
-            }
-        }
-        const scalar l2n = 0.5*(lo + hi);
-        scalar s1n, s2n;
-        law_->principalCauchy(l1, l2n, s1n, s2n);
-
-        // Relaxed: uniaxial tension s1n along the first direction
-        W = (1 - beta)*law_->W(l1, l2n) + beta*Wfull;
-        const scalar S1 = (1 - beta)*s1n/c1 + beta*S1f;
-        const scalar S2 = beta*S2f;
-        S = symmTensor2D
-        (
-            S1*c*c + S2*sn*sn,
-            (S1 - S2)*c*sn,
-            S1*sn*sn + S2*c*c
-        );
-        return;
-    }
-
-    W = law_->W(l1, l2);
-
-    const scalar S1 = s1/c1;
-    const scalar S2 = s2/c2;
-
-    S = symmTensor2D
-    (
-        S1*c*c + S2*sn*sn,
-        (S1 - S2)*c*sn,
-        S1*sn*sn + S2*c*c
-    );
-}
-
-
-void Foam::membraneSheet::solidStateStress
-(
-    const symmTensor2D& C,
-    const label facei,
-    symmTensor2D& S,
-    scalar& W
-) const
-{
-    S = symmTensor2D(Zero);
-    W = 0;
-
-    // Molten until the onset of crystallisation: no solid strain
-    if (!faceFrozen_[facei])
-    {
-        return;
-    }
-
-    if (!solid_)
-    {
-        FatalErrorInFunction
-            << "solidLaw solidState: no solidState model given to the "
-            << "sheet" << exit(FatalError);
-    }
-
-    // The face's reference basis (E1, E2, N) and Cm = Fm^T Fm in it
-    const vector& E1 = faceE1_[facei];
-    const vector& E2 = faceE2_[facei];
-    const vector& N = faceN_[facei];
-    const tensor& Fm = faceFmolten_[facei];
-    const vector m1(Fm & E1);
-    const vector m2(Fm & E2);
-
-    // In-plane solid strain, E13 = E23 = 0
-    const scalar e11 = 0.5*(C.xx() - (m1 & m1));
-    const scalar e12 = 0.5*(C.xy() - (m1 & m2));
-    const scalar e22 = 0.5*(C.yy() - (m2 & m2));
-
-    // E in global axes for a given E33
-    auto globalE = [&](const scalar e33)
-    {
-        return symmTensor
-        (
-            symm
-            (
-                e11*(E1*E1) + e12*(E1*E2 + E2*E1) + e22*(E2*E2)
-              + e33*(N*N)
-            )
-        );
+        facei,
+        faceT_[facei],
+        faceX_[facei],
+        thickness_->J()[facei],
+        faceE1_[facei],
+        faceE2_[facei],
+        faceN_[facei]
     };
-
-    // Plane stress: E33 from S33 = 0 (S linear in E33 for St. Venant-
-    // Kirchhoff: one secant step from E33 = 0 to 1)
-    const scalar S330 = N & (solid_->S(globalE(0)) & N);
-    const scalar S331 = N & (solid_->S(globalE(1)) & N);
-    const scalar dS = S331 - S330;
-    const scalar e33 = mag(dS) > VSMALL ? -S330/dS : 0;
-
-    const symmTensor Sg(solid_->S(globalE(e33)));
-    S = symmTensor2D
-    (
-        E1 & (Sg & E1),
-        E1 & (Sg & E2),
-        E2 & (Sg & E2)
-    );
-
-    W = 0.5*(S.xx()*e11 + 2*S.xy()*e12 + S.yy()*e22);
-}
-
-
-void Foam::membraneSheet::viscousStress
-(
-    const symmTensor2D& C,
-    const symmTensor2D& Edot,
-    const scalar T,
-    symmTensor2D& S,
-    scalar& eta
-) const
-{
-    // In the reference basis: d = F^-T Edot F^-1 (the in-plane rate of
-    // deformation), so with A = C^-1 Edot: tr d = tr A, d:d = tr(A A),
-    // and the Cauchy stress 2 eta (d + tr(d) I) (plane stress,
-    // incompressible: d33 = -tr d) pulls back to
-    // S = F^-1 sigma F^-T = 2 eta (C^-1 Edot C^-1 + tr(d) C^-1)
-    const scalar detC = C.xx()*C.yy() - sqr(C.xy());
-    const symmTensor2D Ci(C.yy()/detC, -C.xy()/detC, C.xx()/detC);
-
-    const scalar A11 = Ci.xx()*Edot.xx() + Ci.xy()*Edot.xy();
-    const scalar A12 = Ci.xx()*Edot.xy() + Ci.xy()*Edot.yy();
-    const scalar A21 = Ci.xy()*Edot.xx() + Ci.yy()*Edot.xy();
-    const scalar A22 = Ci.xy()*Edot.xy() + Ci.yy()*Edot.yy();
-
-    const scalar trd = A11 + A22;
-    const scalar dd = sqr(A11) + 2*A12*A21 + sqr(A22);
-
-    // Shear rate sqrt(2 D:D) of the 3D rate of deformation
-    const scalar shearRate = Foam::sqrt(max(2*(dd + sqr(trd)), 0));
-    eta = viscosity_->eta(T, shearRate, pRef_);
-
-    S = symmTensor2D
-    (
-        2*eta*(A11*Ci.xx() + A12*Ci.xy() + trd*Ci.xx()),
-        2*eta*(A11*Ci.xy() + A12*Ci.yy() + trd*Ci.xy()),
-        2*eta*(A21*Ci.xy() + A22*Ci.yy() + trd*Ci.yy())
-    );
-}
-
-
-Foam::scalar Foam::membraneSheet::elementDeltaT
-(
-    const label ti,
-    const scalar L,
-    const scalar l1,
-    const scalar l2,
-    const scalar rho
-) const
-{
-    // Elastic part: omega = 2 c/L with c = sqrt(M/rho)
-    scalar M = 0;
-    if (law_)
-    {
-        const scalar Xs =
-            model_ == sheetModelType::blend
-          ? faceX_[triFace_[ti]]
-          : scalar(1);
-        M = Xs*max(law_->tangentModulus(l1, l2), 4*law_->shearModulus());
-    }
-    if (solid_)
-    {
-        // St. Venant-Kirchhoff stiffens with the stretch: the reference
-        // tangent dP/dl = E (3 l^2 - lm^2)/2 <= 1.5 E l^2, and the step is
-        // taken on the current height (l L0): M = 1.5 l^4 M0
-        M = faceX_[triFace_[ti]]*solid_->maxWaveModulus()
-           *max(scalar(1), 1.5*sqr(sqr(l1)));
-    }
-    const scalar omega = 2*Foam::sqrt(M/rho)/L;
-
-    // Viscous and mass damping: c_d = (4 eta/rho)(4/L^2) + c; the
-    // central-difference limit of a damped mode is
-    // (2/omega)(sqrt(1 + zeta^2) - zeta), zeta = c_d/(2 omega)
-    const scalar cd = 16*triEta_[ti]/(rho*sqr(L)) + damping_;
-
-    return 2/(Foam::sqrt(sqr(omega) + sqr(0.5*cd)) + 0.5*cd);
 }
 
 
@@ -698,68 +417,29 @@ void Foam::membraneSheet::calcForces(const scalar t)
         const symmTensor2D C(g1 & g1, g1 & g2, g2 & g2);
         triC_[ti] = C;
 
-        // Weight of the solid (hyperelastic) part: 1, 0, or the face's
-        // crystallinity X for the blend
-        const label facei = triFace_[ti];
-        const scalar Xs =
-            model_ == sheetModelType::hyperelastic ? 1
-          : model_ == sheetModelType::viscous ? 0
-          : faceX_[facei];
-
-        symmTensor2D S(Zero);
-        scalar Wt = 0;
-        if (Xs > 0)
-        {
-            symmTensor2D Sh;
-            scalar Wh;
-            if (solidLaw_ == solidLawType::solidState)
-            {
-                solidStateStress(C, facei, Sh, Wh);
-            }
-            else
-            {
-                stress(C, facei, Sh, Wh);
-            }
-            S += Xs*Sh;
-            Wt = Xs*Wh;
-        }
-
-        triEta_[ti] = 0;
-        if (Xs < 1)
-        {
-            const vector& v1 = v_[tp[0]];
-            const vector& v2 = v_[tp[1]];
-            const vector& v3 = v_[tp[2]];
-            const vector gd1 = v1*G[0].x() + v2*G[1].x() + v3*G[2].x();
-            const vector gd2 = v1*G[0].y() + v2*G[1].y() + v3*G[2].y();
-            const symmTensor2D Edot
-            (
-                g1 & gd1,
-                0.5*((g1 & gd2) + (gd1 & g2)),
-                g2 & gd2
-            );
-
-            symmTensor2D Sv;
-            scalar eta;
-            viscousStress(C, Edot, faceT_[facei], Sv, eta);
-
-            // The melt's Cauchy stress acts on the current volume
-            // J h0 A0 (J the face's volume ratio)
-            const scalar Jv = faceJ_[facei];
-            S += ((1 - Xs)*Jv)*Sv;
-            triEta_[ti] = (1 - Xs)*Jv*eta;
-
-            viscousPower_ +=
-                triWeight_[ti]*triA0_[ti]*triH0_[ti]*(1 - Xs)*Jv
-               *(
-                    Sv.xx()*Edot.xx() + 2*Sv.xy()*Edot.xy()
-                  + Sv.yy()*Edot.yy()
-                );
-        }
-        triS_[ti] = S;
+        // The law's stress at C and the rate Edot = dC/dt/2
+        const vector& v1 = v_[tp[0]];
+        const vector& v2 = v_[tp[1]];
+        const vector& v3 = v_[tp[2]];
+        const vector gd1 = v1*G[0].x() + v2*G[1].x() + v3*G[2].x();
+        const vector gd2 = v1*G[0].y() + v2*G[1].y() + v3*G[2].y();
+        const symmTensor2D Edot
+        (
+            g1 & gd1,
+            0.5*((g1 & gd2) + (gd1 & g2)),
+            g2 & gd2
+        );
 
         const scalar w = triWeight_[ti];
         const scalar V0 = w*triA0_[ti]*triH0_[ti];
+
+        membraneLaw::response r;
+        law_->stress(C, Edot, lawPoint(triFace_[ti]), V0, r);
+        const symmTensor2D& S = r.S;
+        triEta_[ti] = r.eta;
+        viscousPower_ += r.power;
+        triS_[ti] = S;
+        triS_[ti] = S;
 
         const vector P1 = g1*S.xx() + g2*S.xy();
         const vector P2 = g1*S.xy() + g2*S.yy();
@@ -769,7 +449,7 @@ void Foam::membraneSheet::calcForces(const scalar t)
             fInt_[tp[a]] += V0*(P1*G[a].x() + P2*G[a].y());
         }
 
-        internalEnergy_ += V0*Wt;
+        internalEnergy_ += V0*r.W;
 
         const vector A3 = (w/6)*((x2 - x1) ^ (x3 - x1));
         nodeArea_[tp[0]] += A3;
@@ -1306,7 +986,8 @@ Foam::tmp<Foam::scalarField> Foam::membraneSheet::faceThickness() const
     {
         const scalar w = triWeight_[ti];
         const scalar J = Foam::sqrt(max(det(triC_[ti]), VSMALL));
-        V[triFace_[ti]] += w*triA0_[ti]*triH0_[ti]*faceJ_[triFace_[ti]];
+        V[triFace_[ti]] +=
+            w*triA0_[ti]*triH0_[ti]*thickness_->J()[triFace_[ti]];
         A[triFace_[ti]] += w*triA0_[ti]*J;
     }
 
@@ -1321,8 +1002,7 @@ Foam::membraneSheet::membraneSheet
     fvMesh& mesh,
     const faMesh& aMesh,
     const dictionary& dict,
-    const hyperelasticLaw* law,
-    const viscosityLaw* viscosity,
+    const polymerMaterial& material,
     const scalar rho,
     const scalar T,
     const scalar pRef,
@@ -1344,46 +1024,12 @@ Foam::membraneSheet::membraneSheet
     mesh_(mesh),
     aMesh_(aMesh),
     dict_(dict),
-    model_(sheetModelNames.getOrDefault("sheetModel", dict,
-        sheetModelType::hyperelastic)),
-    law_(law),
-    viscosity_(viscosity),
-    thicknessModel_
-    (
-        thicknessModelNames.getOrDefault
-        (
-            "thickness",
-            dict,
-            model_ == sheetModelType::hyperelastic
-          ? thicknessModelType::incompressible
-          : thicknessModelType::equationOfState
-        )
-    ),
-    eos_(nullptr),
-    solidLaw_
-    (
-        solidLawNames.getOrDefault
-        (
-            "solidLaw",
-            dict,
-            solidLawType::hyperelastic
-        )
-    ),
-    solid_(nullptr),
+    law_(),
+    thickness_(),
     rho_(rho),
-    pRef_(pRef),
     alpha_(formFlow::readBoundedCoeff(dict, "deltaTFactor", SMALL, 10, 0.9)),
     maxDeltaT_(formFlow::readPositiveCoeff(dict, "maxDeltaT", GREAT)),
     damping_(formFlow::readNonNegativeCoeff(dict, "damping", 0)),
-    wrinkling_(dict.lookupOrDefault<bool>("wrinkling", true)),
-    wrinklingResidual_
-    (
-        formFlow::readBoundedCoeff(dict, "wrinklingResidual", 0, 1, 0.05)
-    ),
-    minStretchSqr_
-    (
-        sqr(formFlow::readBoundedCoeff(dict, "minStretch", 0, 1, 1e-3))
-    ),
     g_(dict.lookupOrDefault<vector>("gravity", Zero)),
     pressure_(),
     volume_(),
@@ -1418,13 +1064,6 @@ Foam::membraneSheet::membraneSheet
     nodeContactNormal2_(X0_.size(), Zero),
     faceT_(aMesh.nFaces(), T),
     faceX_(aMesh.nFaces(), 0),
-    faceJ_(aMesh.nFaces(), 1),
-    solidOnsetX_
-    (
-        formFlow::readBoundedCoeff(dict, "solidOnsetX", 0, 1, 0.01)
-    ),
-    faceFrozen_(aMesh.nFaces(), false),
-    faceFmolten_(aMesh.nFaces(), tensor::I),
     p_(0),
     externalWork_(0),
     internalEnergy_(0),
@@ -1439,45 +1078,22 @@ Foam::membraneSheet::membraneSheet
     dtOld_(0),
     nSteps_(-1)
 {
-    Info<< "Sheet: model " << sheetModelNames[model_] << ", density "
-        << rho_ << " kg/m3, gravity " << g_ << ", wrinkling " << wrinkling_
-        << nl << "    thickness " << thicknessModelNames[thicknessModel_]
-        << (dict.found("thickness") ? "" : " (default)") << endl;
+    Info<< "Sheet: model "
+        << dict.getOrDefault<word>("sheetModel", "hyperelastic")
+        << ", density " << rho_ << " kg/m3, gravity " << g_ << endl;
 
-    if (model_ == sheetModelType::blend)
-    {
-        Info<< "    solidLaw " << solidLawNames[solidLaw_]
-            << (dict.found("solidLaw") ? "" : " (default)") << nl
-            << "    solidOnsetX " << solidOnsetX_ << endl;
-    }
-    else if (solidLaw_ == solidLawType::solidState)
-    {
-        FatalIOErrorInFunction(dict)
-            << "solidLaw solidState is the solid part of sheetModel blend"
-            << " (sheetModel is " << sheetModelNames[model_] << ")"
-            << exit(FatalIOError);
-    }
-
-    if
+    // The law takes the card's families it needs; the thickness model's
+    // default is the law's
+    law_ = membraneLaw::New(dict, material, pRef, aMesh.nFaces());
+    thickness_ = thicknessModel::New
     (
-        model_ != sheetModelType::viscous
-     && !(model_ == sheetModelType::blend
-       && solidLaw_ == solidLawType::solidState)
-     && !law_
-    )
-    {
-        FatalIOErrorInFunction(dict)
-            << "sheetModel " << sheetModelNames[model_]
-            << " needs the hyperelastic family of the material card"
-            << exit(FatalIOError);
-    }
-    if (model_ != sheetModelType::hyperelastic && !viscosity_)
-    {
-        FatalIOErrorInFunction(dict)
-            << "sheetModel " << sheetModelNames[model_]
-            << " needs the viscosity family of the material card"
-            << exit(FatalIOError);
-    }
+        dict,
+        material,
+        rho_,
+        pRef,
+        aMesh.nFaces(),
+        law_->thicknessDefault()
+    );
 
     if (dict.found("volume"))
     {
@@ -1663,6 +1279,9 @@ Foam::membraneSheet::membraneSheet
     {
         readState(*state);
     }
+
+    // The volume ratio of the (restart) temperatures
+    setFaceTemperature(scalarField(faceT_));
 }
 
 
@@ -1686,7 +1305,15 @@ Foam::scalar Foam::membraneSheet::stableDeltaT() const
         scalar l1, l2;
         principalStretches(triC_[ti], l1, l2);
 
-        dtMin = min(dtMin, elementDeltaT(ti, L, l1, l2, triRho_[ti]));
+        dtMin = min
+        (
+            dtMin,
+            law_->deltaT
+            (
+                lawPoint(triFace_[ti]), L, l1, l2, triRho_[ti], triEta_[ti],
+                damping_
+            )
+        );
     }
 
     return alpha_*dtMin;
@@ -1878,46 +1505,17 @@ Foam::membraneSheet::faceDeformationGradients() const
         F[facei] =
             (a1*faceE1_[facei])
           + (a2*faceE2_[facei])
-          + ((n*(faceJ_[facei]/Ja))*faceN_[facei]);
+          + ((n*(thickness_->J()[facei]/Ja))*faceN_[facei]);
     }
 
     return tF;
 }
 
 
-void Foam::membraneSheet::setSolidState(const solidStateModel& solid)
-{
-    if (solidLaw_ == solidLawType::solidState)
-    {
-        solid_ = &solid;
-    }
-}
-
-
-void Foam::membraneSheet::setEquationOfState(const equationOfState& eos)
-{
-    eos_ = &eos;
-    setFaceTemperature(scalarField(faceT_));
-}
-
-
 void Foam::membraneSheet::setFaceTemperature(const scalarField& T)
 {
     faceT_ = T;
-
-    if (thicknessModel_ == thicknessModelType::equationOfState)
-    {
-        if (!eos_)
-        {
-            FatalErrorInFunction
-                << "thickness equationOfState: no equation of state given "
-                << "to the sheet" << exit(FatalError);
-        }
-        forAll(faceJ_, facei)
-        {
-            faceJ_[facei] = rho_/eos_->rho(pRef_, faceT_[facei]);
-        }
-    }
+    thickness_->correct(faceT_);
 }
 
 
@@ -1925,19 +1523,11 @@ void Foam::membraneSheet::setFaceCrystallinity(const scalarField& X)
 {
     faceX_ = X;
 
-    // Onset of crystallisation: freeze the molten-state deformation
-    tmp<tensorField> tF;
-    forAll(faceX_, facei)
+    // Onset of crystallisation: the law freezes the molten-state
+    // deformation
+    if (law_->onset(faceX_))
     {
-        if (!faceFrozen_[facei] && faceX_[facei] > solidOnsetX_)
-        {
-            if (!tF.valid())
-            {
-                tF = faceDeformationGradients();
-            }
-            faceFmolten_[facei] = tF()[facei];
-            faceFrozen_[facei] = true;
-        }
+        law_->setCrystallinity(faceX_, faceDeformationGradients());
     }
 }
 
@@ -1946,14 +1536,7 @@ Foam::tmp<Foam::tensorField>
 Foam::membraneSheet::faceMoltenDeformationGradients() const
 {
     tmp<tensorField> tF(faceDeformationGradients());
-    tensorField& F = tF.ref();
-    forAll(F, facei)
-    {
-        if (faceFrozen_[facei])
-        {
-            F[facei] = faceFmolten_[facei];
-        }
-    }
+    law_->moltenDeformationGradients(tF.ref());
     return tF;
 }
 

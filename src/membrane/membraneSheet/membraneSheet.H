@@ -151,6 +151,8 @@ SourceFiles
 #include "vector2D.H"
 #include "symmTensor2D.H"
 #include "rigidTool.H"
+#include "membraneLaw.H"
+#include "thicknessModel.H"
 #include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -158,10 +160,7 @@ SourceFiles
 namespace Foam
 {
 
-class hyperelasticLaw;
-class viscosityLaw;
-class equationOfState;
-class solidStateModel;
+class polymerMaterial;
 
 /*---------------------------------------------------------------------------*\
                         Class membraneSheet Declaration
@@ -175,7 +174,8 @@ public:
 
     // Public Data Types
 
-        //- Constitutive model of the sheet
+        //- Constitutive model of the sheet, for the solver's checks (the
+        //  laws themselves are the membraneLaw family)
         enum class sheetModelType
         {
             hyperelastic,   //!< hyperelastic law of the card
@@ -185,26 +185,6 @@ public:
 
         //- Names of the sheet models
         static const Enum<sheetModelType> sheetModelNames;
-
-        //- Thickness of the sheet
-        enum class thicknessModelType
-        {
-            incompressible, //!< h = h0/(l1 l2)
-            equationOfState //!< h = J h0/(l1 l2), J = rho0/rho(pRef, T)
-        };
-
-        //- Names of the thickness models
-        static const Enum<thicknessModelType> thicknessModelNames;
-
-        //- Solid part of the blend
-        enum class solidLawType
-        {
-            hyperelastic,   //!< the card's hyperelastic law
-            solidState      //!< the card's solidState family (seed 000)
-        };
-
-        //- Names of the solid laws
-        static const Enum<solidLawType> solidLawNames;
 
         //- Distance kept by the tools from the mid-surface
         enum class contactOffsetType
@@ -230,32 +210,14 @@ private:
         //- The membraneProperties dictionary
         const dictionary& dict_;
 
-        //- Constitutive model
-        const sheetModelType model_;
+        //- Constitutive law (entry sheetModel)
+        autoPtr<membraneLaw> law_;
 
-        //- Hyperelastic law of the sheet (null for viscous)
-        const hyperelasticLaw* law_;
-
-        //- Melt viscosity (null for hyperelastic)
-        const viscosityLaw* viscosity_;
-
-        //- Thickness model
-        const thicknessModelType thicknessModel_;
-
-        //- Equation of state of the card (thickness equationOfState)
-        const equationOfState* eos_;
-
-        //- Solid part of the blend
-        const solidLawType solidLaw_;
-
-        //- Solid-state model of the card (solidLaw solidState)
-        const solidStateModel* solid_;
+        //- Thickness model (entry thickness)
+        autoPtr<thicknessModel> thickness_;
 
         //- Density of the sheet [kg/m^3]
         const scalar rho_;
-
-        //- Pressure of the viscosity law [Pa]
-        const scalar pRef_;
 
         //- Time-step factor alpha [-]
         scalar alpha_;
@@ -265,17 +227,6 @@ private:
 
         //- Mass-proportional damping coefficient c [1/s]
         scalar damping_;
-
-        //- Tension-field (wrinkling) membrane: no compressive stress
-        bool wrinkling_;
-
-        //- Weight of the full (compressive) stress kept in a wrinkled or
-        //  slack triangle [-], so that it cannot collapse
-        scalar wrinklingResidual_;
-
-        //- Square of the smallest principal stretch before a triangle is
-        //  declared collapsed [-]
-        scalar minStretchSqr_;
 
         //- Gravity [m/s^2]
         vector g_;
@@ -415,21 +366,6 @@ private:
             //- Relative crystallinity of every face [-] (blend)
             scalarField faceX_;
 
-            //- Volume ratio J = rho0/rho(pRef, T) of every face [-]
-            //  (1 for the incompressible thickness)
-            scalarField faceJ_;
-
-            //- Crystallinity above which a face is solid [-]: its
-            //  molten-state deformation is frozen
-            scalar solidOnsetX_;
-
-            //- Has the face's molten-state deformation been frozen?
-            boolList faceFrozen_;
-
-            //- Deformation gradient of every face at the onset of
-            //  crystallisation [-] (global axes; I until then)
-            tensorField faceFmolten_;
-
             //- Reference in-plane basis and normal of every face
             vectorField faceE1_;
             vectorField faceE2_;
@@ -495,51 +431,8 @@ private:
         //- Continue from a state written by writeState
         void readState(const dictionary& state);
 
-        //- Second Piola-Kirchhoff stress S [Pa] and strain energy W
-        //  [J/m^3] at C (face facei, for messages); with wrinkling the
-        //  relaxed (tension-field) state: no stress when slack, uniaxial
-        //  tension at the natural width when wrinkled
-        void stress
-        (
-            const symmTensor2D& C,
-            const label facei,
-            symmTensor2D& S,
-            scalar& W
-        ) const;
-
-        //- Solid-state second Piola-Kirchhoff stress S [Pa] (in-plane,
-        //  the triangle's reference basis) and strain energy W [J/m^3]
-        //  at C of face facei, from the face's configuration at the onset
-        //  of crystallisation, under plane stress (S33 = 0)
-        void solidStateStress
-        (
-            const symmTensor2D& C,
-            const label facei,
-            symmTensor2D& S,
-            scalar& W
-        ) const;
-
-        //- Viscous second Piola-Kirchhoff stress S [Pa] and viscosity
-        //  [Pa s] at C, the rate Edot = dC/dt/2 and the temperature T [K]
-        void viscousStress
-        (
-            const symmTensor2D& C,
-            const symmTensor2D& Edot,
-            const scalar T,
-            symmTensor2D& S,
-            scalar& eta
-        ) const;
-
-        //- Stable step [s] of triangle ti of smallest height L [m] at
-        //  the principal stretches l1, l2 and density rho [kg/m^3]
-        scalar elementDeltaT
-        (
-            const label ti,
-            const scalar L,
-            const scalar l1,
-            const scalar l2,
-            const scalar rho
-        ) const;
+        //- What the law reads of face facei
+        membraneLaw::facePoint lawPoint(const label facei) const;
 
         //- Internal and external forces, internal energy and enclosed
         //  volume at the current positions and time t
@@ -632,9 +525,10 @@ public:
     // Constructors
 
         //- Construct from the meshes, the membraneProperties dictionary,
-        //  the laws (null when the sheet model does not use them), the
-        //  density [kg/m^3], the initial temperature [K] and the pressure
-        //  of the viscosity [Pa], and the initial thickness [m].  With a
+        //  the material card (the law and the thickness model take the
+        //  families they need), the density [kg/m^3], the initial
+        //  temperature [K] and the pressure of the viscosity and the
+        //  equation of state [Pa], and the initial thickness [m].  With a
         //  state (restart, written by writeState) the mesh must be in the
         //  reference configuration and h0 the reference thickness; the
         //  sheet then continues from the stored state
@@ -643,8 +537,7 @@ public:
             fvMesh& mesh,
             const faMesh& aMesh,
             const dictionary& dict,
-            const hyperelasticLaw* law,
-            const viscosityLaw* viscosity,
+            const polymerMaterial& material,
             const scalar rho,
             const scalar T,
             const scalar pRef,
@@ -778,10 +671,10 @@ public:
             //  triangle).  Returns the first violation, empty when sound
             string checkState(const scalar kineticBound = 10) const;
 
-            //- Thickness model
-            thicknessModelType thicknessModel() const
+            //- Constitutive law
+            const membraneLaw& law() const
             {
-                return thicknessModel_;
+                return law_();
             }
 
             //- Volume ratio J = rho0/rho(pRef, T) of every face [-]: the
@@ -789,14 +682,14 @@ public:
             //  the incompressible thickness)
             const scalarField& faceVolumeRatio() const
             {
-                return faceJ_;
+                return thickness_->J();
             }
 
             //- Has the molten-state deformation of each face been frozen
             //  (crystallinity above solidOnsetX)?
             const boolList& faceFrozen() const
             {
-                return faceFrozen_;
+                return law_->faceFrozen();
             }
 
             //- Deformation gradient of every face at the onset of
@@ -837,20 +730,6 @@ public:
 
 
         // Evolution
-
-            //- Give the card's solid-state model (used by solidLaw
-            //  solidState)
-            void setSolidState(const solidStateModel& solid);
-
-            //- Solid part of the blend
-            solidLawType solidLaw() const
-            {
-                return solidLaw_;
-            }
-
-            //- Give the card's equation of state (used by the thickness
-            //  model equationOfState; J from the current temperatures)
-            void setEquationOfState(const equationOfState& eos);
 
             //- Set the temperature of every face [K] (melt viscosity,
             //  volume ratio J)

@@ -76,7 +76,10 @@ void Foam::membraneSheet::updateFields
 
         // Principal Cauchy stresses: the eigenvalues of S C over J
         // (those of F S F^T/J), sorted
-        const symmTensor2D Sf(S[facei]/(w[facei]*faceJ_[facei]));
+        const symmTensor2D Sf
+        (
+            S[facei]/(w[facei]*thickness_->J()[facei])
+        );
         const scalar a11 = Sf.xx()*Cf.xx() + Sf.xy()*Cf.xy();
         const scalar a12 = Sf.xx()*Cf.xy() + Sf.xy()*Cf.yy();
         const scalar a21 = Sf.xy()*Cf.xx() + Sf.yy()*Cf.xy();
@@ -192,8 +195,7 @@ void Foam::membraneSheet::writeState(Ostream& os) const
     os.writeEntry("triEta", triEta_);
     os.writeEntry("faceT", faceT_);
     os.writeEntry("faceX", faceX_);
-    os.writeEntry("faceFrozen", faceFrozen_);
-    os.writeEntry("faceFmolten", faceFmolten_);
+    law_->writeState(os);
 }
 
 
@@ -258,11 +260,7 @@ void Foam::membraneSheet::readState(const dictionary& state)
     }
     faceT_ = state.get<scalarField>("faceT");
     faceX_ = state.get<scalarField>("faceX");
-    if (state.found("faceFrozen"))
-    {
-        faceFrozen_ = state.get<boolList>("faceFrozen");
-        faceFmolten_ = state.get<tensorField>("faceFmolten");
-    }
+    law_->readState(state);
 
     if
     (

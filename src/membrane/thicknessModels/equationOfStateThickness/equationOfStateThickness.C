@@ -1,0 +1,72 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "equationOfStateThickness.H"
+#include "equationOfState.H"
+#include "polymerMaterial.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace thicknessModels
+{
+    defineTypeNameAndDebug(equationOfStateThickness, 0);
+    addToRunTimeSelectionTable
+    (
+        thicknessModel,
+        equationOfStateThickness,
+        dictionary
+    );
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::thicknessModels::equationOfStateThickness::equationOfStateThickness
+(
+    const dictionary& dict,
+    const polymerMaterial& material,
+    const scalar rho0,
+    const scalar pRef,
+    const label nFaces
+)
+:
+    thicknessModel(nFaces),
+    eos_(material.eos()),
+    rho0_(rho0),
+    pRef_(pRef)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::thicknessModels::equationOfStateThickness::correct
+(
+    const scalarField& T
+)
+{
+    forAll(J_, facei)
+    {
+        J_[facei] = rho0_/eos_.rho(pRef_, T[facei]);
+    }
+}
+
+
+// ************************************************************************* //
