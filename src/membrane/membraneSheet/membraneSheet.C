@@ -397,10 +397,7 @@ void Foam::membraneSheet::calcForces(const scalar t)
 
     // Pressure control: p(t); volume control: the last step's pressure
     // (corrected in evolve)
-    if (!volume_.valid())
-    {
-        p_ = pressure_.valid() ? pressure_->value(t) : 0;
-    }
+    loads_.update(t);
     nodeArea_ = Zero;
 
     forAll(triPoints_, ti)
@@ -459,12 +456,7 @@ void Foam::membraneSheet::calcForces(const scalar t)
         V += (w/6)*(x1 & (x2 ^ x3));
     }
 
-    fExt_ = p_*nodeArea_;
-    if (mag(g_) > 0)
-    {
-        // The weight: the physical mass (mass scaling adds inertia only)
-        fExt_ += mPhys_*g_;
-    }
+    loads_.externalForces(nodeArea_, mPhys_, fExt_);
 
     // Plane strain: the constraint carries the forces along its direction
     if (planeStrain_)
@@ -1030,11 +1022,7 @@ Foam::membraneSheet::membraneSheet
     alpha_(formFlow::readBoundedCoeff(dict, "deltaTFactor", SMALL, 10, 0.9)),
     maxDeltaT_(formFlow::readPositiveCoeff(dict, "maxDeltaT", GREAT)),
     damping_(formFlow::readNonNegativeCoeff(dict, "damping", 0)),
-    g_(dict.lookupOrDefault<vector>("gravity", Zero)),
-    pressure_(),
-    volume_(),
-    clampedStretch_(),
-    clampedCentre_(Zero),
+    loads_(dict),
     tools_(),
     contactOffset_
     (
@@ -1064,7 +1052,6 @@ Foam::membraneSheet::membraneSheet
     nodeContactNormal2_(X0_.size(), Zero),
     faceT_(aMesh.nFaces(), T),
     faceX_(aMesh.nFaces(), 0),
-    p_(0),
     externalWork_(0),
     internalEnergy_(0),
     kineticEnergy_(0),
@@ -1080,7 +1067,8 @@ Foam::membraneSheet::membraneSheet
 {
     Info<< "Sheet: model "
         << dict.getOrDefault<word>("sheetModel", "hyperelastic")
-        << ", density " << rho_ << " kg/m3, gravity " << g_ << endl;
+        << ", density " << rho_ << " kg/m3, gravity " << loads_.gravity()
+        << endl;
 
     // The law takes the card's families it needs; the thickness model's
     // default is the law's
@@ -1094,25 +1082,6 @@ Foam::membraneSheet::membraneSheet
         aMesh.nFaces(),
         law_->thicknessDefault()
     );
-
-    if (dict.found("volume"))
-    {
-        if (dict.found("pressure"))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entries pressure and volume are exclusive: give the "
-                << "pressure vs time (pressure control) or the enclosed "
-                << "volume vs time (volume control)"
-                << exit(FatalIOError);
-        }
-        volume_ = Function1<scalar>::New("volume", dict);
-        Info<< "Volume control: the pressure follows the enclosed volume"
-            << endl;
-    }
-    else if (dict.found("pressure"))
-    {
-        pressure_ = Function1<scalar>::New("pressure", dict);
-    }
 
     // Thickness
     const scalarField& h0i = h0.primitiveField();
@@ -1155,38 +1124,7 @@ Foam::membraneSheet::membraneSheet
         << "    contactOffset " << contactOffsetNames[contactOffset_]
         << (dict.found("contactOffset") ? "" : " (default)") << endl;
 
-    if (!hasClamp_ && dict.found("clampedStretch"))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry clampedStretch of " << dict.name() << " stretches the"
-            << " clamped edge, but no node is clamped (entries "
-            << "clampedPatches, clampedPointZones)" << exit(FatalIOError);
-    }
-    if (!hasClamp_ && volume_.valid())
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry volume of " << dict.name() << " (volume control) "
-            << "needs the enclosed volume, which is swept from the clamped"
-            << " edge, but no node is clamped (entries clampedPatches, "
-            << "clampedPointZones): use pressure control"
-            << exit(FatalIOError);
-    }
-
-    if (dict.found("clampedStretch"))
-    {
-        clampedStretch_ = Function1<scalar>::New("clampedStretch", dict);
-        label n = 0;
-        forAll(X0_, i)
-        {
-            if (clamped_[i])
-            {
-                clampedCentre_ += X0_[i];
-                ++n;
-            }
-        }
-        clampedCentre_ /= n;
-        Info<< "Clamped edge stretched about " << clampedCentre_ << endl;
-    }
+    loads_.setClamp(dict, X0_, clamped_, hasClamp_);
     makeTriangles(h0i);
     makeMasses();
 
@@ -1326,32 +1264,12 @@ void Foam::membraneSheet::evolve(const scalar t, const scalar dt)
     const scalar dtn = (nSteps_ == 0 ? 0.5*dt : 0.5*(dtOld_ + dt));
     const scalar c = damping_;
 
-    // Volume control: the pressure of this step that brings the
-    // enclosed volume to its target at the end of the step, to first
-    // order (dV = sum_i A_i . dx_i with A_i the nodal area vectors)
-    if (volume_.valid())
-    {
-        const scalar Vtarget = volume_->value(t + dt);
-        scalar num = Vtarget - enclosedVolume_;
-        scalar den = 0;
-        forAll(x_, i)
-        {
-            if (clamped_[i])
-            {
-                continue;
-            }
-            const vector fNoP = fExt_[i] - p_*nodeArea_[i];
-            const vector vFree =
-            (
-                (1 - 0.5*c*dtn)*v_[i] + (dtn/m_[i])*(fNoP - fInt_[i])
-            )/(1 + 0.5*c*dtn);
-            num -= dt*(nodeArea_[i] & vFree);
-            den += dt*dtn*magSqr(nodeArea_[i])/(m_[i]*(1 + 0.5*c*dtn));
-        }
-        const scalar pNew = num/max(den, VSMALL);
-        fExt_ += (pNew - p_)*nodeArea_;
-        p_ = pNew;
-    }
+    // Volume control: the pressure of this step
+    loads_.correctPressure
+    (
+        t, dt, dtn, c, enclosedVolume_, clamped_, v_, m_, fInt_, nodeArea_,
+        fExt_
+    );
 
     const pointField xOld(x_);
     const vectorField fExtOld(fExt_);
@@ -1368,11 +1286,9 @@ void Foam::membraneSheet::evolve(const scalar t, const scalar dt)
 
         if (clamped_[i])
         {
-            if (clampedStretch_.valid())
+            if (loads_.clampedStretch())
             {
-                const point xNew =
-                    clampedCentre_
-                  + clampedStretch_->value(t + dt)*(X0_[i] - clampedCentre_);
+                const point xNew = loads_.clampedPosition(X0_[i], t + dt);
                 v_[i] = (xNew - x_[i])/dt;
                 x_[i] = xNew;
             }

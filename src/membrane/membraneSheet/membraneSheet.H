@@ -153,6 +153,7 @@ SourceFiles
 #include "rigidTool.H"
 #include "membraneLaw.H"
 #include "thicknessModel.H"
+#include "sheetLoads.H"
 #include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -228,21 +229,8 @@ private:
         //- Mass-proportional damping coefficient c [1/s]
         scalar damping_;
 
-        //- Gravity [m/s^2]
-        vector g_;
-
-        //- Differential pressure vs time [Pa] (pressure control)
-        autoPtr<Function1<scalar>> pressure_;
-
-        //- Enclosed volume vs time [m^3] (volume control)
-        autoPtr<Function1<scalar>> volume_;
-
-        //- Optional stretch vs time of the clamped nodes about their
-        //  centroid [-] (a prescribed in-plane dilatation of the edge)
-        autoPtr<Function1<scalar>> clampedStretch_;
-
-        //- Centroid of the clamped nodes in the reference state [m]
-        point clampedCentre_;
+        //- Pressure or volume control, gravity, clamped stretch
+        sheetLoads loads_;
 
         //- Rigid tools
         PtrList<rigidTool> tools_;
@@ -373,9 +361,6 @@ private:
 
 
         // Integrals
-
-            //- Current pressure [Pa]
-            scalar p_;
 
             //- External work [J]
             scalar externalWork_;
@@ -593,7 +578,7 @@ public:
             //- Current pressure [Pa]
             scalar pressure() const
             {
-                return p_;
+                return loads_.pressure();
             }
 
             //- External work [J]

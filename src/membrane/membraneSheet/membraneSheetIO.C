@@ -169,7 +169,7 @@ void Foam::membraneSheet::writeState(Ostream& os) const
 
     os.writeEntry("nSteps", nSteps_);
     os.writeEntry("dtOld", dtOld_);
-    os.writeEntry("p", p_);
+    loads_.writeState(os);
     os.writeEntry("externalWork", externalWork_);
     os.writeEntry("internalEnergy", internalEnergy_);
     os.writeEntry("kineticEnergy", kineticEnergy_);
@@ -227,7 +227,7 @@ void Foam::membraneSheet::readState(const dictionary& state)
 
     nSteps_ = state.get<label>("nSteps");
     dtOld_ = state.get<scalar>("dtOld");
-    p_ = state.get<scalar>("p");
+    loads_.readState(state);
     externalWork_ = state.get<scalar>("externalWork");
     internalEnergy_ = state.get<scalar>("internalEnergy");
     kineticEnergy_ = state.get<scalar>("kineticEnergy");
@@ -285,7 +285,7 @@ void Foam::membraneSheet::readState(const dictionary& state)
     }
 
     Info<< "Sheet restarted from its state at step " << nSteps_
-        << " (pressure " << p_ << " Pa, external work " << externalWork_
+        << " (pressure " << loads_.pressure() << " Pa, external work " << externalWork_
         << " J)" << endl;
 }
 
