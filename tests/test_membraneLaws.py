@@ -29,8 +29,9 @@ def test_every_membrane_law(tmp_path, foam_env):
     # the melt at its processing temperature (CrossWLF above Tg)
     set_entry(case / "constant" / "membraneProperties", "T", 533.15)
     proc = run_app(foam_env, ["membraneLawTangent"], case)
-    laws = re.findall(r"^membraneLaw (\S+): tangent error ([-+.eE0-9]+)(.*)$",
-                      proc.stdout, re.M)
+    laws = re.findall(
+        r"^membraneLaw (\S+): tangent error ([-+.eE0-9]+)(.*)$",
+        proc.stdout, re.M)
     names = [name for name, _, _ in laws]
     # every selectable law (a new law is checked without editing this
     # list: the tool walks the table; this names today's entries)

@@ -53,7 +53,12 @@ Foam::membraneLaws::blend::blend
     membraneLaw(dict, material, nFaces),
     solidLaw_
     (
-        solidLawNames.getOrDefault("solidLaw", dict, solidLawType::hyperelastic)
+        solidLawNames.getOrDefault
+        (
+            "solidLaw",
+            dict,
+            solidLawType::hyperelastic
+        )
     ),
     elastic_(),
     solid_(nullptr),
