@@ -45,8 +45,14 @@ def _sources(root):
 
 
 def _type_name(cls, path):
-    """The TypeName of class cls: its header next to the registering file,
-    else any header named cls.H under src/."""
+    """The TypeName of class cls: in its declaration in the registering
+    file itself, else its header next to it, else any header named cls.H
+    under src/."""
+    text = path.read_text(errors="replace")
+    m = re.search(r"\bclass\s+" + cls + r"\b[^;]*?" + TYPENAME_RE.pattern,
+                  text, re.S)
+    if m:
+        return m.group(1)
     candidates = [path.with_suffix(".H"), path.parent / (cls + ".H")]
     candidates += sorted((REPO / "src").rglob(cls + ".H"))
     for header in candidates:

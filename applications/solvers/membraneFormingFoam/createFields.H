@@ -64,7 +64,7 @@ areaVectorField direction1(fieldIO("direction1", NO_READ), aMesh, zeroVector);
 areaScalarField contact(fieldIO("contact", NO_READ), aMesh, zero);
 areaScalarField contactTime(fieldIO("contactTime", NO_READ), aMesh, never);
 
-// The sheet model picks the card's families it needs
+// The sheet model, for the checks of the solver
 const membraneSheet::sheetModelType sheetModel =
     membraneSheet::sheetModelNames.getOrDefault
     (
@@ -111,59 +111,35 @@ autoPtr<dictionary> restartStatePtr;
     }
 }
 
-areaScalarField h0Restart("h0", h);
-h0Restart.writeOpt() = IOobject::NO_WRITE;
-if (restartStatePtr.valid())
-{
-    h0Restart.primitiveFieldRef() =
-        restartStatePtr().get<scalarField>("h0");
-}
-
-// The solid part of the blend: the card's hyperelastic or solidState
-// family
-const membraneSheet::solidLawType solidLaw =
-    membraneSheet::solidLawNames.getOrDefault
-    (
-        "solidLaw",
-        membraneProperties,
-        membraneSheet::solidLawType::hyperelastic
-    );
-
-membraneSheet sheet
-(
-    mesh,
-    aMesh,
-    membraneProperties,
-    sheetModel != membraneSheet::sheetModelType::viscous
- && solidLaw == membraneSheet::solidLawType::hyperelastic
-  ? &material.hyperelastic() : nullptr,
-    sheetModel != membraneSheet::sheetModelType::hyperelastic
-  ? &material.viscosity() : nullptr,
-    sheetRho,
-    sheetT,
-    sheetP,
-    restartStatePtr.valid() ? h0Restart : h,
-    restartStatePtr.valid() ? &restartStatePtr() : nullptr
-);
-
-// The card's equation of state: the thickness of the molten sheet
-// (entry thickness equationOfState)
-sheet.setEquationOfState(material.eos());
-if
-(
-    sheetModel == membraneSheet::sheetModelType::blend
- && solidLaw == membraneSheet::solidLawType::solidState
-)
-{
-    sheet.setSolidState(material.solidState());
-}
-
 // Every entry of a restart state has an owner, every owner its entries
 const dictionary* restartState = restartStatePtr.get();
 if (restartState)
 {
     sheetState::check(*restartState, sheetState::owners(membraneProperties));
 }
+
+areaScalarField h0Restart("h0", h);
+h0Restart.writeOpt() = IOobject::NO_WRITE;
+if (restartStatePtr.valid())
+{
+    h0Restart.primitiveFieldRef() =
+        sheetState::get<scalarField>(restartStatePtr(), "h0");
+}
+
+// The sheet's law (entry sheetModel) and thickness model take the card's
+// families they need
+membraneSheet sheet
+(
+    mesh,
+    aMesh,
+    membraneProperties,
+    material,
+    sheetRho,
+    sheetT,
+    sheetP,
+    restartStatePtr.valid() ? h0Restart : h,
+    restartStatePtr.valid() ? &restartStatePtr() : nullptr
+);
 
 // Molten-state Green-Lagrange strain (membraneSheet::faceMoltenStrain)
 const dimensionedSymmTensor zeroStrain("zero", dimless, Zero);

@@ -77,7 +77,10 @@ void Foam::membraneSheet::updateFields
 
         // Principal Cauchy stresses: the eigenvalues of S C over J
         // (those of F S F^T/J), sorted
-        const symmTensor2D Sf(S[facei]/(w[facei]*faceJ_[facei]));
+        const symmTensor2D Sf
+        (
+            S[facei]/(w[facei]*thickness_->J()[facei])
+        );
         const scalar a11 = Sf.xx()*Cf.xx() + Sf.xy()*Cf.xy();
         const scalar a12 = Sf.xx()*Cf.xy() + Sf.xy()*Cf.yy();
         const scalar a21 = Sf.xy()*Cf.xx() + Sf.yy()*Cf.xy();
@@ -167,7 +170,7 @@ void Foam::membraneSheet::writeState(Ostream& os) const
 
     os.writeEntry("nSteps", nSteps_);
     os.writeEntry("dtOld", dtOld_);
-    os.writeEntry("p", p_);
+    loads_.writeState(os);
     os.writeEntry("externalWork", externalWork_);
     os.writeEntry("internalEnergy", internalEnergy_);
     os.writeEntry("kineticEnergy", kineticEnergy_);
@@ -193,8 +196,7 @@ void Foam::membraneSheet::writeState(Ostream& os) const
     os.writeEntry("triEta", triEta_);
     os.writeEntry("faceT", faceT_);
     os.writeEntry("faceX", faceX_);
-    os.writeEntry("faceFrozen", faceFrozen_);
-    os.writeEntry("faceFmolten", faceFmolten_);
+    law_->writeState(os);
 }
 
 
@@ -226,7 +228,7 @@ void Foam::membraneSheet::readState(const dictionary& state)
 
     nSteps_ = sheetState::get<label>(state, "nSteps");
     dtOld_ = sheetState::get<scalar>(state, "dtOld");
-    p_ = sheetState::get<scalar>(state, "p");
+    loads_.readState(state);
     externalWork_ = sheetState::get<scalar>(state, "externalWork");
     internalEnergy_ = sheetState::get<scalar>(state, "internalEnergy");
     kineticEnergy_ = sheetState::get<scalar>(state, "kineticEnergy");
@@ -261,12 +263,7 @@ void Foam::membraneSheet::readState(const dictionary& state)
     }
     faceT_ = sheetState::get<scalarField>(state, "faceT");
     faceX_ = sheetState::get<scalarField>(state, "faceX");
-    // Older states lack them
-    if (state.found("faceFrozen"))
-    {
-        faceFrozen_ = sheetState::get<boolList>(state, "faceFrozen");
-        faceFmolten_ = sheetState::get<tensorField>(state, "faceFmolten");
-    }
+    law_->readState(state);
 
     if
     (
@@ -291,7 +288,7 @@ void Foam::membraneSheet::readState(const dictionary& state)
     }
 
     Info<< "Sheet restarted from its state at step " << nSteps_
-        << " (pressure " << p_ << " Pa, external work " << externalWork_
+        << " (pressure " << loads_.pressure() << " Pa, external work " << externalWork_
         << " J)" << endl;
 }
 

@@ -45,8 +45,8 @@ Foam::wordList Foam::membraneSheetState::keys() const
 {
     return wordList
     ({
-        // The sheet: counters, load and energies
-        "nSteps", "dtOld", "p", "externalWork", "internalEnergy",
+        // The sheet: counters and energies
+        "nSteps", "dtOld", "externalWork", "internalEnergy",
         "kineticEnergy", "dissipatedEnergy", "dissipationPending",
         "viscousPower", "contactWork", "enclosedVolume", "referenceVolume",
         // Its nodes and faces
@@ -64,12 +64,7 @@ Foam::wordList Foam::membraneSheetState::optionalKeys() const
     return wordList
     ({
         // Recomputed from the positions: a refined state lacks them
-        "fInt", "fExt", "nodeArea", "triC",
-
-        // --- Law state of the triangles and faces (moves to the law's
-        //     owner); faceFrozen and faceFmolten are not in older states
-        "triS", "triEta", "faceFrozen", "faceFmolten"
-        // --- end law
+        "fInt", "fExt", "nodeArea", "triC", "triS", "triEta"
     });
 }
 
@@ -145,29 +140,13 @@ void Foam::membraneSheetState::map
     mapFaceEntry<scalar>(state, "faceT", m);
     mapFaceEntry<scalar>(state, "faceX", m);
 
-    // --- Law state (moves to the law's owner): the faces' inherited, the
-    //     triangles' recomputed by the solver
-    for (const word key : {"faceFrozen", "faceFmolten"})
-    {
-        if (!state.found(key, keyType::LITERAL))
-        {
-            continue;
-        }
-        if (key == "faceFrozen")
-        {
-            mapFaceEntry<bool>(state, key, m);
-        }
-        else
-        {
-            mapFaceEntry<tensor>(state, key, m);
-        }
-    }
-    state.remove("triS");
-    state.remove("triEta");
-    // --- end law
 
     // Recomputed by the solver from the positions
-    for (const word key : {"fInt", "fExt", "nodeArea", "triC"})
+    for
+    (
+        const word key
+      : {"fInt", "fExt", "nodeArea", "triC", "triS", "triEta"}
+    )
     {
         state.remove(key);
     }
