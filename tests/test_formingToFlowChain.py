@@ -37,7 +37,8 @@ def polygon_areas(points, faces):
 def inflated(tmp_path_factory, foam_env):
     case = tmp_path_factory.mktemp("chain") / "circularInflation"
     shutil.copytree(
-        REPO / "tutorials" / "membraneForming" / "circularInflation", case)
+        REPO / "tutorials" / "membraneFormingFoam" / "inflationVerification",
+        case)
     run_app(foam_env, ["./Allrun"], case, log="log.Allrun")
     times = [sheetio.sheet_path(case, t) for t in sheetio.sheet_times(case)]
     return case, times

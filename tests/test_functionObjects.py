@@ -15,7 +15,7 @@ user lists them in system/controlDict's functions block.
   start time, no file when removed, sheet results unchanged.
 
 Short cases: the stefanFilm squeeze film on half its mesh to t = 0.01 s
-(about 20 steps) and the circularInflation disc to t = 0.02 s.
+(about 20 steps) and the inflationVerification disc to t = 0.02 s.
 """
 
 import pathlib
@@ -30,8 +30,9 @@ from conftest import REPO, run_app
 from formflow.foamcase import get_entry, set_entry  # noqa: E402
 from formflow.studies import load_dat  # noqa: E402
 
-FILM = REPO / "tutorials" / "squeezeFlow" / "stefanFilm"
-INFLATION = REPO / "tutorials" / "membraneForming" / "circularInflation"
+FILM = REPO / "tutorials" / "squeezeFlowFoam" / "stefanFilm"
+INFLATION = (REPO / "tutorials" / "membraneFormingFoam"
+             / "inflationVerification")
 END = 0.01
 HALF = 0.005
 

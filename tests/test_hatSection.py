@@ -1,4 +1,4 @@
-"""The GMT hat section (tutorials/hatSection, seed 000 section 3).
+"""The GMT hat section (tutorials/processChains/hatSection, seed 000 section 3).
 
 Fast: the geometry of python/formflow/hatGeometry.py (the committed flow mesh
 is its output, the cavity area against the blockMesh cell volumes, the tool
@@ -34,7 +34,7 @@ from formflow import hatGeometry  # noqa: E402
 from formflow import sheetio  # noqa: E402
 from formflow.foamcase import get_entry, read_internal  # noqa: E402
 
-TUTORIAL = REPO / "tutorials" / "hatSection"
+TUTORIAL = REPO / "tutorials" / "processChains" / "hatSection"
 PLOT = REPO / "scripts" / "plotHatSection"
 DEPTH = 5e-3                  # flow mesh: one cell from y = -2.5 to 2.5 mm
 T_TOOL, T_BLANK = 423.15, 560.45

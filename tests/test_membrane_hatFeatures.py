@@ -30,7 +30,7 @@ from test_membrane_inflation import (
 
 from formflow import thermoformingTheory as tt  # noqa: E402
 
-TUTORIAL = REPO / "tutorials" / "membraneForming" / "circularInflation"
+TUTORIAL = REPO / "tutorials" / "membraneFormingFoam" / "inflationVerification"
 
 C10, C01, RHO = 1e5, 2e4, 1200.0
 H0 = 0.002          # strip thickness [m]
@@ -291,7 +291,7 @@ def test_unclamped_without_tool_warns(tmp_path, foam_env):
 # The hat-section forming tutorial (slow tier: about 4 min CPU, one core)
 # ---------------------------------------------------------------------------
 
-HAT = REPO / "tutorials" / "hatSection" / "forming"
+HAT = REPO / "tutorials" / "processChains" / "hatSection" / "forming"
 
 
 def hat_report(case, env):
@@ -310,7 +310,7 @@ def hat_report(case, env):
 
 @pytest.mark.slow
 def test_hat_forming_tutorial(tmp_path, foam_env):
-    """The coarse forming of tutorials/hatSection/forming, end to end:
+    """The coarse forming of tutorials/processChains/hatSection/forming, end to end:
     the blank lies on the lower tool, the upper tool at d = 0.25 mm, the
     blank ends about 10 mm short of the cavity ends (the flow length of
     hatGeometry), sheet material conserved (EOS thickness), the bottom

@@ -1,7 +1,7 @@
 """Verification of membraneFormingFoam (issue 4).
 
 - Free inflation of a clamped circular Mooney-Rivlin membrane (tutorial
-  membraneForming/circularInflation): pole height vs pressure against an
+  membraneFormingFoam/inflationVerification): pole height vs pressure against an
   axisymmetric reference computed here, independently of the solver, by
   shooting on the axisymmetric membrane equilibrium equations (scipy).
 - Volume of sheet material (sum of deformed face area x thickness, computed
@@ -41,7 +41,7 @@ from formflow.membraneReference import (  # noqa: E402
     C01, C10, H0, RADIUS, axisymmetric_shot, mr_tension,
     reference_pole_height, reference_pressure_curve)
 
-TUTORIAL = REPO / "tutorials" / "membraneForming" / "circularInflation"
+TUTORIAL = REPO / "tutorials" / "membraneFormingFoam" / "inflationVerification"
 
 # Tutorial data (constant/materialProperties, system/blockMeshDict):
 # C10, C01 [Pa], H0, RADIUS [m] from membraneReference
@@ -720,12 +720,12 @@ def test_contact_plate(tmp_path, foam_env, law):
 
 
 def test_cup_forming_tutorial(tmp_path, foam_env):
-    """Tutorial cupForming: pressure forming into a cylindrical female
+    """Tutorial contactVerification: pressure forming into a cylindrical female
     mould with perfect stick.  No node outside the cavity, most of the
     sheet on the mould, the energy balance with the contact work closes,
     and the thinnest face is among the last to touch (the corner, as in
     Williams' volume-balance analysis)."""
-    src = REPO / "tutorials" / "membraneForming" / "cupForming"
+    src = REPO / "tutorials" / "membraneFormingFoam" / "contactVerification"
     case = tmp_path / "cup"
     shutil.copytree(src, case)
     shutil.copytree(case / "0.orig", case / "0")

@@ -20,7 +20,7 @@ from formflow.foamcase import read_list  # noqa: E402
 from formflow.studies import load_dat  # noqa: E402
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
-CASE = REPO/"tutorials"/"thermoforming"/"rectangularContainer"
+CASE = REPO/"tutorials"/"membraneFormingFoam"/"acrylicContainer"
 BIN = REPO/"platforms"/"linux64GccDPInt32Opt"/"bin"
 
 HX = 0.125              # half-length of the sheet [m]

@@ -1,4 +1,4 @@
-"""Regression tests of squeezeFlowFoam on tutorials/squeezeFlow/nonIsothermal.
+"""Regression tests of squeezeFlowFoam on tutorials/squeezeFlowFoam/nonIsothermal.
 
 PA6/GF47 card (Tait, Cross-WLF, Nakamura, thermal, Jeffery/IBOF), melt at
 290 C between tools at 150 C through a contact conductance, all physics on.
@@ -16,7 +16,7 @@ from conftest import REPO, run_app
 from formflow.foamcase import read_internal, set_entry  # noqa: E402
 from formflow.studies import load_dat  # noqa: E402  (python/formflow, via conftest)
 
-TUTORIAL = REPO / "tutorials" / "squeezeFlow" / "nonIsothermal"
+TUTORIAL = REPO / "tutorials" / "squeezeFlowFoam" / "nonIsothermal"
 
 N_MELT, N_AIR, N_GAP = 96, 128, 16     # blockMeshDict
 

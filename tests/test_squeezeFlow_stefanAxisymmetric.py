@@ -26,7 +26,7 @@ from formflow.studies import load_dat  # noqa: E402
 
 from formflow import stefanTheory  # noqa: E402
 
-TUTORIAL = REPO / "tutorials" / "squeezeFlow" / "stefanAxisymmetric"
+TUTORIAL = REPO / "tutorials" / "squeezeFlowFoam" / "stefanAxisymmetric"
 
 MU = 1e4        # [Pa s], constant/materialProperties
 R0 = 12e-3      # [m], setFieldsDict box

@@ -1,4 +1,4 @@
-"""Regression tests of squeezeFlowFoam on tutorials/squeezeFlow/stefanFilm
+"""Regression tests of squeezeFlowFoam on tutorials/squeezeFlowFoam/stefanFilm
 and stefanFilmAxisymmetric.
 
 Planar Stefan squeeze film: a Newtonian melt (mu = 1e4 Pa s, rhoConst
@@ -30,8 +30,8 @@ from conftest import REPO, run_app
 from formflow.foamcase import set_entry  # noqa: E402
 from formflow.studies import load_dat  # noqa: E402  (python/formflow, via conftest)
 
-TUTORIAL = REPO / "tutorials" / "squeezeFlow" / "stefanFilm"
-TUTORIAL_AX = REPO / "tutorials" / "squeezeFlow" / "stefanFilmAxisymmetric"
+TUTORIAL = REPO / "tutorials" / "squeezeFlowFoam" / "stefanFilm"
+TUTORIAL_AX = REPO / "tutorials" / "squeezeFlowFoam" / "stefanFilmAxisymmetric"
 
 MU = 1e4        # [Pa s], constant/materialProperties
 L = 20e-3       # [m], blockMeshDict

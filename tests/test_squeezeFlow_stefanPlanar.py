@@ -1,4 +1,4 @@
-"""Regression tests of squeezeFlowFoam on tutorials/squeezeFlow/stefanPlanar.
+"""Regression tests of squeezeFlowFoam on tutorials/squeezeFlowFoam/stefanPlanar.
 
 Planar Stefan squeeze flow of a Newtonian melt strip (mu = 1e4 Pa s,
 rhoConst 1000 kg/m3) between parallel plates closing at V = 1 mm/s from
@@ -28,7 +28,7 @@ from formflow.studies import load_dat  # noqa: E402
 
 from formflow import stefanTheory  # noqa: E402
 
-TUTORIAL = REPO / "tutorials" / "squeezeFlow" / "stefanPlanar"
+TUTORIAL = REPO / "tutorials" / "squeezeFlowFoam" / "stefanPlanar"
 
 MU = 1e4        # [Pa s], constant/materialProperties
 L0 = 12e-3      # [m], setFieldsDict box

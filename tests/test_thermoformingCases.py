@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 REPO = pathlib.Path(__file__).resolve().parents[1]
-TUT = REPO/"tutorials"/"thermoforming"
+TUT = REPO/"tutorials"/"membraneFormingFoam"
 BIN = REPO/"platforms"/"linux64GccDPInt32Opt"/"bin"
 
 from conftest import assert_png  # noqa: E402
@@ -41,14 +41,14 @@ def sh(env, cwd, *args, timeout=900):
 # (the O-grid's 48 straight rim edges miss 1 - sin(x)/x = 0.29 % of the
 # disc, x = 2 pi/48: band 0.5 %; the rectangles are exact to Float32)
 CASES = [
-    ("bubbleInflation", [], 624, math.pi*0.05**2, 0.00276, 5e-3),
-    ("bubbleInflation", ["-grade", "opaque"], 624, math.pi*0.05**2, 0.003,
+    ("acrylicBubble", [], 624, math.pi*0.05**2, 0.00276, 5e-3),
+    ("acrylicBubble", ["-grade", "opaque"], 624, math.pi*0.05**2, 0.003,
      5e-3),
-    ("cupForming", [], 66*66, 0.1*0.1, 0.003, 1e-6),
-    ("cupForming", ["-grade", "transparent"], 66*66, 0.1*0.1, 0.00276,
+    ("acrylicCup", [], 66*66, 0.1*0.1, 0.003, 1e-6),
+    ("acrylicCup", ["-grade", "transparent"], 66*66, 0.1*0.1, 0.00276,
      1e-6),
-    ("rectangularContainer", [], 1000, 0.25*0.11, 0.003, 1e-6),
-    ("rectangularContainer", ["-uniform"], 16000, 0.25*0.11, 0.003, 1e-6),
+    ("acrylicContainer", [], 1000, 0.25*0.11, 0.003, 1e-6),
+    ("acrylicContainer", ["-uniform"], 16000, 0.25*0.11, 0.003, 1e-6),
 ]
 
 
@@ -70,7 +70,7 @@ def test_allrun_pre(foam_env, tmp_path, name, args, faces, area, h0, band):
 
     stls = list((case/"constant"/"triSurface").glob("*.stl")) \
         if (case/"constant"/"triSurface").is_dir() else []
-    if name == "bubbleInflation":
+    if name == "acrylicBubble":
         assert not stls
         return
     assert len(stls) == 1
@@ -79,7 +79,7 @@ def test_allrun_pre(foam_env, tmp_path, name, args, faces, area, h0, band):
     assert lo[2] == 0.0
     # The clamped sheet covers the opening (cup: inside the 100 mm blank)
     xy = np.abs(sheet.points[:, :2]).max(axis=0)
-    if name == "cupForming":
+    if name == "acrylicCup":
         assert xy.min() > 0.030
     else:
         assert xy == pytest.approx([0.125, 0.055], abs=1e-7)
@@ -91,7 +91,7 @@ def test_allrun_pre(foam_env, tmp_path, name, args, faces, area, h0, band):
 def test_bubble_coarse(foam_env, tmp_path):
     """Coarse free bubble, 20 kPa: the pole lies between the two
     free-bubble estimates at its own eta, the sheet volume is kept."""
-    case = copyCase("bubbleInflation", tmp_path)
+    case = copyCase("acrylicBubble", tmp_path)
     bmd = case/"system"/"blockMeshDict"
     for key, old, new in (("n", 12, 6), ("nr", 10, 5)):
         assert get_entry(bmd, key) == old, key
@@ -132,7 +132,7 @@ def test_cup_coarse(foam_env, tmp_path):
     thinnest point is in the corner, below Williams' side-wall thickness,
     the flange keeps its thickness, the two symmetry lines agree, the sheet
     volume is kept."""
-    case = copyCase("cupForming", tmp_path)
+    case = copyCase("acrylicCup", tmp_path)
     bmd = case/"system"/"blockMeshDict"
     for key in ("nx", "ny"):
         assert get_entry(bmd, key) == 66, key
@@ -171,7 +171,7 @@ def test_container_coarse_no_refinement(foam_env, tmp_path):
     """The 1000-face container without refinement (-noRefinement): the
     waist is touched before the ceiling, at the times the mould was
     designed for, and the sheet volume is kept."""
-    case = copyCase("rectangularContainer", tmp_path)
+    case = copyCase("acrylicContainer", tmp_path)
     sh(foam_env, case, "./Allrun.pre")
     sh(foam_env, case, "membraneFormingFoam", "-noRefinement", timeout=1800)
     sh(foam_env, case, "foamToVTK", "-finiteAreaFields")
@@ -246,7 +246,7 @@ def test_container_coarse_refined(foam_env, tmp_path):
     the contact times (measured 15 Dec 2026: 1000 -> 1552 faces at the
     first event, 184 marked; 3544 faces after 11 events; waist 96.5 ms,
     ceiling 106.6 ms, as the unrefined 1000-face run)."""
-    case = copyCase("rectangularContainer", tmp_path)
+    case = copyCase("acrylicContainer", tmp_path)
     sh(foam_env, case, "foamDictionary", "constant/membraneProperties",
        "-entry", "refinement/maxLevel", "-set", "1")
     sh(foam_env, case, "foamDictionary", "system/controlDict",
@@ -270,7 +270,7 @@ def test_container_full_refined(foam_env, tmp_path):
     Regression bands around the run of 15 Dec 2026 (30 events, 1000 ->
     14692 faces, waist 96.54 ms, ceiling 106.62 ms, thinnest 1.335 mm);
     the paper: 1000 -> 13656 elements, waist 88 ms, ceiling 100 ms."""
-    case = copyCase("rectangularContainer", tmp_path)
+    case = copyCase("acrylicContainer", tmp_path)
     sh(foam_env, case, "./Allrun", timeout=7200)
     events, (tw, tc) = checkRefinedContainer(case, 2)
     assert events[0]["facesBefore"] == 1000

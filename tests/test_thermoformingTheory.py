@@ -174,7 +174,7 @@ def test_cup_corner_stage_against_ode(a, Hd):
 
 
 def test_cup_tutorial_numbers():
-    # The cupForming tutorial's mould (a = 30 mm, Hd = 40 mm): the side
+    # The acrylicCup tutorial's mould (a = 30 mm, Hd = 40 mm): the side
     # wall ends at S = 10 mm with h2/h0 = exp(-1/3)/2 (closed form).
     cup = tt.WilliamsCup(0.03, 0.04)
     assert cup.h2 == pytest.approx(0.5*math.exp(-1/3), rel=1e-14)

@@ -208,18 +208,18 @@ def test_fibres_synthetic(tmp_path):
 # Every tutorial's Allrun ends by writing pictures
 
 TUTORIAL_PICTURES = {
-    "squeezeFlow/stefanPlanar": "plotTutorial stefan",
-    "squeezeFlow/stefanAxisymmetric": "plotTutorial stefan",
-    "squeezeFlow/stefanFilm": "plotTutorial stefan",
-    "squeezeFlow/stefanFilmAxisymmetric": "plotTutorial stefan",
-    "squeezeFlow/nonIsothermal": "plotTutorial fibres",
-    "membraneForming/circularInflation": "plotTutorial inflation",
-    "membraneForming/cupForming": "plotTutorial energy",
-    "thermoforming/bubbleInflation": "plotTutorial energy",
-    "thermoforming/cupForming": "plotTutorial energy",
-    "thermoforming/rectangularContainer": "plotTutorial energy",
+    "squeezeFlowFoam/stefanPlanar": "plotTutorial stefan",
+    "squeezeFlowFoam/stefanAxisymmetric": "plotTutorial stefan",
+    "squeezeFlowFoam/stefanFilm": "plotTutorial stefan",
+    "squeezeFlowFoam/stefanFilmAxisymmetric": "plotTutorial stefan",
+    "squeezeFlowFoam/nonIsothermal": "plotTutorial fibres",
+    "membraneFormingFoam/inflationVerification": "plotTutorial inflation",
+    "membraneFormingFoam/contactVerification": "plotTutorial energy",
+    "membraneFormingFoam/acrylicBubble": "plotTutorial energy",
+    "membraneFormingFoam/acrylicCup": "plotTutorial energy",
+    "membraneFormingFoam/acrylicContainer": "plotTutorial energy",
     "materialCurves/PA6GF47": "materialCurves: wrote",
-    "hatSection": "hatSection: wrote",
+    "processChains/hatSection": "hatSection: wrote",
 }
 
 

@@ -1,4 +1,4 @@
-"""Geometry of the GMT hat section, tutorials/hatSection (seed 000 section 3).
+"""Geometry of the GMT hat section, tutorials/processChains/hatSection (seed 000 section 3).
 
 The paper's Fig. 3 (the part with its dimensions) is not in the text, so the
 hat is chosen here; the numbers and why are in DEFAULTS and describe().
@@ -41,7 +41,7 @@ DEFAULTS = {
 }
 
 WHY = """\
-Hat section of tutorials/hatSection (seed 000 section 3; Fig. 3 has no
+Hat section of tutorials/processChains/hatSection (seed 000 section 3; Fig. 3 has no
 dimensions in the text, so they are chosen):
   crown 2 x {crownHalfWidth:.4f} m, walls {wallAngle:.0f} deg over a height of
   {height:.3f} m, flanges {flange:.4f} m; developed length of the cavity

@@ -4,9 +4,9 @@ The inflation of a clamped circular Mooney-Rivlin (or neo-Hookean) disc
 computed independently of membraneFormingFoam, by shooting on the
 axisymmetric membrane equilibrium equations (scipy).  Shared by
 tests/test_membrane_inflation.py, the speed-accuracy study of
-tutorials/membraneForming/circularInflation and the extremes tests.
+tutorials/membraneFormingFoam/inflationVerification and the extremes tests.
 
-Defaults: the data of the circularInflation tutorial
+Defaults: the data of the inflationVerification tutorial
 (constant/materialProperties, system/blockMeshDict).
 """
 

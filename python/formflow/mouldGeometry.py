@@ -1,7 +1,7 @@
 """Closed triangulated moulds for the thermoforming tutorials (issue 6).
 
 Used by scripts/makeMouldSTL.  Units metres.  Convention of every mould
-(the sheet's, see tutorials/thermoforming/*/system/blockMeshDict): the
+(the sheet's, see tutorials/membraneFormingFoam/acrylic*/system/blockMeshDict): the
 sheet's mid-surface lies in the plane z = 0 and a positive differential
 pressure blows it towards +z, into a female cavity whose opening is in
 the plane z = 0.  The mould is a closed solid: a block
@@ -187,7 +187,7 @@ CUP_DEFAULTS = dict(a=0.030, Hd=0.040, halfWidth=0.060, wall=0.010,
                     nSegments=128)
 
 CUP_DESCRIPTION = """\
-Cylindrical female cup mould of seed 2, section 4.2 (cupForming):
+Cylindrical female cup mould of seed 2, section 4.2 (acrylicCup):
   cavity radius a = {a:g} m, depth Hd = {Hd:g} m (sharp base corner),
   block {bw:g} x {bw:g} m, {wall:g} m above the base, {nSegments} segments.
 Why: the blank is 100 x 100 mm clamped on its edges, so the cavity must
@@ -229,7 +229,7 @@ CONTAINER_DEFAULTS = dict(Lx1=0.250, Ly1=0.110, z1=0.020, Lx2=0.229,
 
 CONTAINER_DESCRIPTION = """\
 Two-step rectangular container mould of seed 2, section 4.3
-(rectangularContainer):
+(acrylicContainer):
   opening (step 1) {Lx1:g} x {Ly1:g} m from z = 0 to z1 = {z1:g} m,
   waist ledge at z1 (zone A), step 2 {Lx2:g} x {Ly2:g} m from z1 to the
   ceiling at Hc = {Hc:g} m (zone B); block margin {margin:g} m, {wall:g} m

@@ -396,7 +396,7 @@ def stefan_film_case(case, refine, steps, dt):
     time step and number of steps."""
     case = pathlib.Path(case)
     shutil.rmtree(case, ignore_errors=True)
-    src = REPO / "tutorials" / "squeezeFlow" / "stefanFilm"
+    src = REPO / "tutorials" / "squeezeFlowFoam" / "stefanFilm"
     shutil.copytree(src / "system", case / "system")
     shutil.copytree(src / "constant", case / "constant")
     shutil.copytree(src / "0.orig", case / "0")

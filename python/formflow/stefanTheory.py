@@ -36,7 +36,7 @@ the contact line (the melt there moves with the wall, which shortens the
 pressurised length), the pressure inside the cap and its true shape (a
 tip flatter than a semicircle holds less melt, which moves the contact
 line forward): c = pi/8 is an estimate, not a bound.  Measured with squeezeFlowFoam
-(tutorials/squeezeFlow/stefanPlanar/README.md): c = 0.35 to 0.48 on the
+(tutorials/squeezeFlowFoam/stefanPlanar/README.md): c = 0.35 to 0.48 on the
 default mesh for L/h = 10 to 24 (force within 1.3 % of the cap model),
 and a Richardson limit of about 0.3 from three meshes at L/h = 10.
 """

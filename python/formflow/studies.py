@@ -61,7 +61,7 @@ CARD = """crystallisation
 
 # ---------------------------------------------------------------------------
 # Pieces shared by the squeeze-flow tutorial studies (speedAccuracy.py of
-# squeezeFlow/stefanFilm and squeezeFlow/stefanPlanar)
+# squeezeFlowFoam/stefanFilm and squeezeFlowFoam/stefanPlanar)
 # ---------------------------------------------------------------------------
 
 #: The time-step limits of a squeezeFlowFoam controlDict that dtFactor

@@ -419,9 +419,12 @@ def test_divergence_keeps_last_good_time(foam_env, written, tmp_path):
 # ---------------------------------------------------------------------------
 # Every membrane tutorial still starts (slow tier)
 
-TUTORIALS = ["membraneForming/circularInflation", "membraneForming/cupForming",
-             "thermoforming/bubbleInflation", "thermoforming/cupForming",
-             "thermoforming/rectangularContainer", "hatSection/forming"]
+TUTORIALS = ["membraneFormingFoam/inflationVerification",
+             "membraneFormingFoam/contactVerification",
+             "membraneFormingFoam/acrylicBubble",
+             "membraneFormingFoam/acrylicCup",
+             "membraneFormingFoam/acrylicContainer",
+             "processChains/hatSection/forming"]
 
 
 @pytest.mark.slow

@@ -45,8 +45,8 @@ from badInput.test_membraneFormingFoam_badInput import CARD as SHEET_CARD, \
 from test_membrane_inflation import plate_stl, square_case
 
 LOCK = ".formFlowFoam.lock"
-SQUEEZE = REPO / "tutorials" / "squeezeFlow" / "stefanPlanar"
-MEMBRANE = REPO / "tutorials" / "membraneForming" / "circularInflation"
+SQUEEZE = REPO / "tutorials" / "squeezeFlowFoam" / "stefanPlanar"
+MEMBRANE = REPO / "tutorials" / "membraneFormingFoam" / "inflationVerification"
 CURVES = REPO / "tutorials" / "materialCurves" / "PA6GF47"
 
 
@@ -80,7 +80,7 @@ def squeeze_case(tmp_path_factory, foam_env):
 
 @pytest.fixture(scope="module")
 def membrane_case(tmp_path_factory, foam_env):
-    """circularInflation, meshed (blockMesh, makeFaMesh)."""
+    """inflationVerification, meshed (blockMesh, makeFaMesh)."""
     case = _copy_case(MEMBRANE, tmp_path_factory.mktemp("mem") / "case")
     _premesh(foam_env, case, ["blockMesh", "makeFaMesh"])
     return case

@@ -33,7 +33,7 @@ from formflow.foamcase import (  # noqa: E402
     get_entry, read_internal, read_list, set_entry)
 from badInput.test_mapFormingToFlow_badInput import fatal_part, run_refused
 
-TUTORIALS = REPO / "tutorials" / "squeezeFlow"
+TUTORIALS = REPO / "tutorials" / "squeezeFlowFoam"
 BASE = TUTORIALS / "nonIsothermal"
 CARD = REPO / "etc" / "materials" / "PA6GF47"
 LOG = "log.squeezeFlowFoam"

@@ -19,7 +19,7 @@ from formflow.foamcase import read_internal as read_area_field  # noqa: E402
 from formflow.foamcase import read_list as read_points  # noqa: E402
 from formflow.membraneReference import read_monitor as _read_monitor  # noqa: E402
 
-TUTORIAL = REPO / "tutorials" / "membraneForming" / "circularInflation"
+TUTORIAL = REPO / "tutorials" / "membraneFormingFoam" / "inflationVerification"
 H0 = 0.002      # [m]
 
 SQUARE_BLOCKMESH = """
@@ -82,7 +82,7 @@ def note(request, text):
 
 def tutorial_case(root, name, pressure=None, card=None, end=None,
                   extra=""):
-    """A copy of the circularInflation tutorial; pressure: the text of a
+    """A copy of the inflationVerification tutorial; pressure: the text of a
     pressure (or volume) entry replacing the tutorial's ramp."""
     case = pathlib.Path(root) / name
     shutil.copytree(TUTORIAL, case)

@@ -31,8 +31,8 @@ from formflow.studies import load_dat  # noqa: E402
 
 pytestmark = pytest.mark.slow
 
-FILM = REPO / "tutorials" / "squeezeFlow" / "stefanFilm"
-PLANAR = REPO / "tutorials" / "squeezeFlow" / "stefanPlanar"
+FILM = REPO / "tutorials" / "squeezeFlowFoam" / "stefanFilm"
+PLANAR = REPO / "tutorials" / "squeezeFlowFoam" / "stefanPlanar"
 
 
 def cell(request, row, column):
@@ -333,7 +333,7 @@ def test_tait_stiffness(tmp_path, foam_env, request, B):
 # Heat and crystallisation on: at the crystallisation peak and far below
 # ---------------------------------------------------------------------------
 
-NON_ISOTHERMAL = REPO / "tutorials" / "squeezeFlow" / "nonIsothermal"
+NON_ISOTHERMAL = REPO / "tutorials" / "squeezeFlowFoam" / "nonIsothermal"
 
 
 def card_kinetics():
