@@ -187,21 +187,47 @@ def _solidTriangles(profile, zCap, y0, y1):
     return tris
 
 
-def toolSolid(which="lower", displacement=0.0, width=None, **kw):
-    """Triangles of a tool as a closed solid extruded along y over the
-    blank length plus the margin on both sides: 'lower' (below its
-    profile) or 'upper' (above it, at the press displacement)."""
+def _toolSection(which, displacement, width, **kw):
+    """(profile, zCap, y0, y1) of a tool's prism: its profile with the
+    overhang, the plane closing it, its extent along y."""
     p = _params(**kw)
     W = p["blankLength"] if width is None else width
     y0, y1 = -0.5*W - p["margin"], 0.5*W + p["margin"]
     if which == "lower":
-        prof = lowerProfile(**kw)
-        prof = _extend(prof, p["margin"])
-        return _solidTriangles(prof, -p["wall"], y0, y1)
+        prof = _extend(lowerProfile(**kw), p["margin"])
+        return prof, -p["wall"], y0, y1
     if which == "upper":
         prof = _extend(upperProfile(displacement, **kw), p["margin"])
-        return _solidTriangles(prof, prof[:, 1].max() + p["wall"], y0, y1)
+        return prof, prof[:, 1].max() + p["wall"], y0, y1
     raise ValueError(f"tool must be lower or upper, not {which!r}")
+
+
+def toolSolid(which="lower", displacement=0.0, width=None, **kw):
+    """Triangles of a tool as a closed solid extruded along y over the
+    blank length plus the margin on both sides: 'lower' (below its
+    profile) or 'upper' (above it, at the press displacement)."""
+    return _solidTriangles(*_toolSection(which, displacement, width, **kw))
+
+
+def toolMould(which="lower", displacement=0.0, width=None, **kw):
+    """The tool as a mouldGeometry.Mould (written by the one STL writer,
+    9-digit exponent format as always), with its analytic volume: the
+    cross-section (profile closed by the cap plane) times its length.  Its
+    end caps are strips meeting the cap plane in T-junctions: closed, not
+    edge-manifold, so the volume is its check."""
+    from .mouldGeometry import Mould
+    prof, zCap, y0, y1 = _toolSection(which, displacement, width, **kw)
+    poly = np.vstack([prof, [(prof[-1, 0], zCap), (prof[0, 0], zCap)]])
+    x, z = poly[:, 0], poly[:, 1]
+    section = 0.5*abs(float(np.dot(x, np.roll(z, -1))
+                            - np.dot(z, np.roll(x, -1))))
+    desc = (f"Hat-section {which} tool (hatGeometry, seed 000 section 3):"
+            f" the profile of describe() extended by the margin, closed"
+            f" at z = {zCap:g} m, from y = {y0:g} to {y1:g} m, at the press"
+            f" displacement {displacement:g} m.\n")
+    return Mould.fromTriangles(which, _solidTriangles(prof, zCap, y0, y1),
+                               section*(y1 - y0), description=desc,
+                               openEdges=None, fmt="%.9e")
 
 
 def _extend(profile, margin):
@@ -214,17 +240,10 @@ def _extend(profile, margin):
 
 
 def writeSTL(path, triangles, name="tool"):
-    with open(path, "w") as f:
-        f.write(f"solid {name}\n")
-        for a, b, c in triangles:
-            nrm = np.cross(b - a, c - a)
-            nrm /= np.linalg.norm(nrm)
-            f.write(f"  facet normal {nrm[0]:.9e} {nrm[1]:.9e} {nrm[2]:.9e}\n"
-                    "    outer loop\n")
-            for v in (a, b, c):
-                f.write(f"      vertex {v[0]:.9e} {v[1]:.9e} {v[2]:.9e}\n")
-            f.write("    endloop\n  endfacet\n")
-        f.write(f"endsolid {name}\n")
+    """The triangles of toolSolid as an ASCII STL (mouldGeometry.writeSTL,
+    the one STL writer)."""
+    from .mouldGeometry import writeSTL as write
+    write(path, np.array([np.array(t) for t in triangles]), name, "%.9e")
 
 
 def solidVolume(triangles):

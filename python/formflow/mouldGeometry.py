@@ -1,7 +1,11 @@
-"""Closed triangulated moulds for the thermoforming tutorials (issue 6).
+"""Triangulated moulds and tools of the forming tutorials: the one mould
+generator of the project (scripts/makeMouldSTL is its command line).
 
-Used by scripts/makeMouldSTL.  Units metres.  Convention of every mould
-(the sheet's, see tutorials/membraneFormingFoam/acrylic*/system/blockMeshDict): the
+Units metres.  Every tool is a Mould (points, triangles, the analytic
+volume or area it must have) written by the one STL writer, writeSTL.
+
+Closed moulds of the acrylic cases (issue 6; convention of the sheet's,
+see tutorials/membraneFormingFoam/acrylic*/system/blockMeshDict): the
 sheet's mid-surface lies in the plane z = 0 and a positive differential
 pressure blows it towards +z, into a female cavity whose opening is in
 the plane z = 0.  The mould is a closed solid: a block
@@ -19,6 +23,14 @@ Shapes
 cupMould(a, Hd, ...)              cylindrical female cup of radius a,
                                   depth Hd, sharp base corner (Williams)
 containerMould(...)               two-step rectangular container
+openCupMould(R, z0, depth, ...)   the open cylinder and lid of
+                                  membraneFormingFoam/contactVerification
+                                  (a surface, not a solid: its rim is open)
+hatGeometry.toolMould(which, ...) the hat-section tools (lower, upper) of
+                                  processChains/hatSection
+
+Each shape keeps the number format its tutorial's STL had (`digits`), so
+that the tools, read back, are those of before to the last bit.
 """
 
 import math
@@ -27,23 +39,38 @@ import numpy as np
 
 
 class Mould:
-    """A closed triangulated solid: points (N x 3) and triangles (M x 3,
-    indices, outward normals), with the analytic volume of the shape it
-    represents (the polygonal solid, exactly)."""
+    """A triangulated tool: points (N x 3) and triangles (M x 3, indices,
+    outward normals).  A closed solid has the analytic volume of the shape
+    it represents (the polygonal solid, exactly); an open surface
+    (volume None) its analytic area and openEdges directed edges on its
+    rim; openEdges None: closed but not edge-manifold (T-junctions, the
+    hat tools' end caps), checked by its volume alone.  fmt is the number
+    format of its STL file."""
 
-    def __init__(self, name, points, triangles, volume, description=""):
+    def __init__(self, name, points, triangles, volume, description="",
+                 area=None, openEdges=0, fmt="%.10e"):
         self.name = name
         self.points = np.asarray(points, dtype=float)
         self.triangles = np.asarray(triangles, dtype=int)
-        self.analyticVolume = float(volume)
+        self.analyticVolume = None if volume is None else float(volume)
+        self.analyticArea = None if area is None else float(area)
+        self.openEdges = openEdges
         self.description = description
+        self.fmt = fmt
+
+    @classmethod
+    def fromTriangles(cls, name, vertices, volume, **kw):
+        """A Mould of a triangle soup (M x 3 x 3 vertices): equal vertices
+        become one point, so that the checks see the shared edges."""
+        v = np.asarray(vertices, dtype=float).reshape(-1, 3)
+        points, index = np.unique(v, axis=0, return_inverse=True)
+        return cls(name, points, index.reshape(-1, 3), volume, **kw)
 
     # Geometry checks -----------------------------------------------------
 
     def triangleNormals(self):
         """Area vectors (1/2 (b - a) x (c - a)) of the triangles [m^2]."""
-        p = self.points[self.triangles]
-        return 0.5*np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+        return areaVectors(self.points[self.triangles])
 
     def volume(self):
         """Enclosed volume by the divergence theorem [m^3]:
@@ -57,16 +84,33 @@ class Mould:
         return np.linalg.norm(self.triangleNormals(), axis=1).sum()
 
     def edgeDefects(self):
-        """Number of directed edges without their opposite (0 for a closed,
-        consistently oriented surface)."""
+        """Number of directed edges used more than once or without their
+        opposite, less the open rim's (0 for a closed, consistently
+        oriented surface and for an open one with its rim alone open)."""
         t = self.triangles
         edges = np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]])
         fwd = {}
         for e in map(tuple, edges):
             fwd[e] = fwd.get(e, 0) + 1
         bad = sum(n for e, n in fwd.items() if n != 1)
-        bad += sum(1 for (i, j) in fwd if (j, i) not in fwd)
+        bad += abs(sum(1 for (i, j) in fwd if (j, i) not in fwd)
+                   - (self.openEdges or 0))
         return bad
+
+    def check(self):
+        """None, or why the surface is not the shape it should be: not
+        closed and outward, or not of its analytic volume (area)."""
+        if self.openEdges is not None and self.edgeDefects():
+            return "%d edge defects" % self.edgeDefects()
+        if self.analyticVolume is not None:
+            V, V0 = self.volume(), self.analyticVolume
+            if abs(V - V0) > 1e-9*abs(V0) or V <= 0:
+                return "volume %g vs %g m3" % (V, V0)
+        if self.analyticArea is not None:
+            A, A0 = self.area(), self.analyticArea
+            if abs(A - A0) > 1e-9*A0:
+                return "area %g vs %g m2" % (A, A0)
+        return None
 
     def bounds(self):
         return self.points.min(axis=0), self.points.max(axis=0)
@@ -74,20 +118,34 @@ class Mould:
     # Output --------------------------------------------------------------
 
     def writeSTL(self, path, solid=None):
-        """Write an ASCII STL (one solid, normals from the vertices)."""
-        solid = solid or self.name
-        n = self.triangleNormals()
-        n = n/np.linalg.norm(n, axis=1)[:, None]
-        p = self.points[self.triangles]
-        with open(path, "w") as f:
-            f.write("solid %s\n" % solid)
-            for k in range(len(n)):
-                f.write("  facet normal %.10e %.10e %.10e\n" % tuple(n[k]))
-                f.write("    outer loop\n")
-                for v in p[k]:
-                    f.write("      vertex %.10e %.10e %.10e\n" % tuple(v))
-                f.write("    endloop\n  endfacet\n")
-            f.write("endsolid %s\n" % solid)
+        """Write the ASCII STL (writeSTL, in this mould's number format)."""
+        writeSTL(path, self.points[self.triangles], solid or self.name,
+                 self.fmt)
+
+
+def areaVectors(vertices):
+    """Area vectors 1/2 (b - a) x (c - a) of triangles (M x 3 x 3) [m^2]."""
+    p = np.asarray(vertices, dtype=float)
+    return 0.5*np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+
+
+def writeSTL(path, vertices, solid, fmt="%.10e"):
+    """The one STL writer: ASCII, one solid, the unit normals from the
+    vertices (M x 3 x 3), every number in the format fmt."""
+    p = np.asarray(vertices, dtype=float)
+    n = areaVectors(p)
+    n = n/np.linalg.norm(n, axis=1)[:, None]
+    normal = "  facet normal %s %s %s\n" % (fmt, fmt, fmt)
+    vertex = "      vertex %s %s %s\n" % (fmt, fmt, fmt)
+    with open(path, "w") as f:
+        f.write("solid %s\n" % solid)
+        for k in range(len(n)):
+            f.write(normal % tuple(n[k]))
+            f.write("    outer loop\n")
+            for v in p[k]:
+                f.write(vertex % tuple(v))
+            f.write("    endloop\n  endfacet\n")
+        f.write("endsolid %s\n" % solid)
 
 
 def readSTL(path):
@@ -267,3 +325,61 @@ def containerMould(Lx1=CONTAINER_DEFAULTS["Lx1"],
     return steppedCavity("containerMould", outer,
                          [rectangle(Lx1, Ly1), rectangle(Lx2, Ly2)],
                          [z1, Hc], Hc + wall, desc)
+
+
+# ---------------------------------------------------------------------------
+# Open cup (membraneFormingFoam/contactVerification)
+
+OPEN_CUP_DEFAULTS = dict(R=0.105, z0=0.002, depth=0.1, nSegments=72,
+                         nRows=2)
+
+OPEN_CUP_DESCRIPTION = """\
+Open cylindrical cup of membraneFormingFoam/contactVerification:
+  wall of radius R = {R:g} m from z0 = {z0:g} m (just above the sheet's
+  plane z = 0) up {depth:g} m, closed there by a lid; {nSegments}
+  segments round, {nRows} rows up the wall; the surface is open at z0
+  (no flange).
+Why: the disc of inflationVerification (radius 0.1 m, clamped) pressed
+into a cup a little wider than itself, perfect stick: the sheet touches
+the lid first and the wall last, and thins most in the corner.  Normals
+point into the cavity, towards the sheet.
+"""
+
+
+def openCupMould(R=OPEN_CUP_DEFAULTS["R"], z0=OPEN_CUP_DEFAULTS["z0"],
+                 depth=OPEN_CUP_DEFAULTS["depth"],
+                 nSegments=OPEN_CUP_DEFAULTS["nSegments"],
+                 nRows=OPEN_CUP_DEFAULTS["nRows"]):
+    """The open cup (OPEN_CUP_DESCRIPTION): a regular nSegments-gon of
+    radius R extruded from z0 to z0 + depth in nRows rows, and its lid.
+    The vertices are computed as the case's former makeMould.py did, so
+    that its STL (9 digits) is the same."""
+    if not (R > 0 and depth > 0 and nSegments >= 3 and nRows >= 1):
+        raise ValueError("need R > 0, depth > 0, nSegments >= 3, "
+                         "nRows >= 1")
+    ring = [(R*math.cos(2*math.pi*k/nSegments),
+             R*math.sin(2*math.pi*k/nSegments)) for k in range(nSegments)]
+    zs = [z0 + depth*j/nRows for j in range(nRows)] + [z0 + depth]
+    pts = [(x, y, z) for z in zs for (x, y) in ring]
+    top = len(pts)
+    pts.append((0.0, 0.0, z0 + depth))
+
+    def at(j, k):
+        return j*nSegments + k % nSegments
+
+    tris = []
+    for j in range(nRows):
+        for k in range(nSegments):
+            # normals into the cavity: clockwise seen from outside
+            tris.append((at(j, k), at(j + 1, k), at(j + 1, k + 1)))
+            tris.append((at(j, k), at(j + 1, k + 1), at(j, k + 1)))
+    for k in range(nSegments):
+        # the lid, normal down (towards the sheet)
+        tris.append((top, at(nRows, k + 1), at(nRows, k)))
+    chord = 2*R*math.sin(math.pi/nSegments)
+    area = (nSegments*chord*depth
+            + 0.5*nSegments*R**2*math.sin(2*math.pi/nSegments))
+    desc = OPEN_CUP_DESCRIPTION.format(R=R, z0=z0, depth=depth,
+                                       nSegments=nSegments, nRows=nRows)
+    return Mould("mould", pts, tris, None, desc, area=area,
+                 openEdges=nSegments, fmt="%.9g")

@@ -1,27 +1,22 @@
 #!/usr/bin/env python3
-"""Tools of the hat-section forming case (tutorials/processChains/hatSection/forming).
+"""Press table of the hat-section forming case
+(tutorials/processChains/hatSection/forming).
 
-Writes, from python/formflow/hatGeometry.py:
-- constant/triSurface/lower.stl: the male hat (fixed), a closed solid
-  extruded over the strip width plus the geometry's margin;
-- constant/triSurface/upper.stl: the mitre-offset upper tool, a closed
-  solid, at the start displacement D0 above closure;
-- constant/pressDisplacement: the upper tool's rigid displacement
-  (0 0 -(D0 - d(t))) as a table: at rest (d = D0) until tPress, then
-  d(t) = dEnd + vEnd (tEnd - t) + a (tEnd - t)^2 down to dEnd at tEnd,
-  the press velocity falling linearly to vEnd, the constant velocity of
-  the squeeze that follows (0.25 mm in 0.9 s, seed 000).
+Writes constant/pressDisplacement: the upper tool's rigid displacement
+(0 0 -(D0 - d(t))) as a table: at rest (d = D0) until tPress, then
+d(t) = dEnd + vEnd (tEnd - t) + a (tEnd - t)^2 down to dEnd at tEnd, the
+press velocity falling linearly to vEnd, the constant velocity of the
+squeeze that follows (0.25 mm in 0.9 s, seed 000).  The tools themselves
+(constant/triSurface/lower.stl, upper.stl at D0) are written by
+scripts/makeMouldSTL hat (Allrun.pre).
 
-    makeTools.py [-width 0.005] [-D0 0.06] [-dEnd 0.00025]
-                 [-vEnd 2.7778e-4] [-tPress 6] [-tEnd 8] [-n 80]
+    makePressTable.py [-D0 0.06] [-dEnd 0.00025] [-vEnd 2.7778e-4]
+                      [-tPress 6] [-tEnd 8] [-n 80]
 """
 
 import argparse
-import os
 import pathlib
 import sys
-
-from formflow import hatGeometry as g  # noqa: E402
 
 
 def pressDisplacement(t, D0, dEnd, vEnd, tPress, tEnd):
@@ -36,7 +31,6 @@ def pressDisplacement(t, D0, dEnd, vEnd, tPress, tEnd):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("-width", type=float, default=0.005)
     ap.add_argument("-D0", type=float, default=0.06)
     ap.add_argument("-dEnd", type=float, default=0.00025)
     ap.add_argument("-vEnd", type=float, default=0.00025/0.9)
@@ -48,19 +42,8 @@ def main():
     T = args.tEnd - args.tPress
     a = (args.D0 - args.dEnd - args.vEnd*T)/T**2
     if a < 0:
-        sys.exit("makeTools.py: D0 too small for a decreasing press "
+        sys.exit("makePressTable.py: D0 too small for a decreasing press "
                  "velocity (a = %g < 0)" % a)
-
-    tri = pathlib.Path("constant/triSurface")
-    tri.mkdir(parents=True, exist_ok=True)
-    lower = g.toolSolid("lower", width=args.width)
-    upper = g.toolSolid("upper", displacement=args.D0, width=args.width)
-    g.writeSTL(tri/"lower.stl", lower, "lower")
-    g.writeSTL(tri/"upper.stl", upper, "upper")
-    print("lower.stl: %d triangles, volume %.6e m3" %
-          (len(lower), g.solidVolume(lower)))
-    print("upper.stl: %d triangles, volume %.6e m3 (at d = %g m)" %
-          (len(upper), g.solidVolume(upper), args.D0))
 
     rows = ["    (0 (0 0 0))", "    (%.9g (0 0 0))" % args.tPress]
     for k in range(1, args.n + 1):
@@ -70,7 +53,8 @@ def main():
         rows.append("    (%.9g (0 0 %.9g))" % (t, d - args.D0))
     rows.append("    (%.9g (0 0 %.9g))"
                 % (args.tEnd + 1, args.dEnd - args.vEnd - args.D0))
-    text = ("// Upper tool displacement [m] vs time [s], from makeTools.py:\n"
+    text = ("// Upper tool displacement [m] vs time [s], from makePressTable.py:"
+            "\n"
             "// d(t) = dEnd + vEnd (tEnd - t) + a (tEnd - t)^2 after tPress,"
             "\n// D0 %g, dEnd %g, vEnd %g, tPress %g, tEnd %g, a %g\n"
             "displacement    table\n(\n%s\n);\n"
