@@ -53,13 +53,6 @@ Foam::membraneSheet::solidLawNames
     { solidLawType::solidState, "solidState" },
 });
 
-const Foam::Enum<Foam::membraneSheet::contactOffsetType>
-Foam::membraneSheet::contactOffsetNames
-({
-    { contactOffsetType::none, "none" },
-    { contactOffsetType::halfThickness, "halfThickness" },
-});
-
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -799,227 +792,6 @@ void Foam::membraneSheet::calcForces(const scalar t)
 }
 
 
-bool Foam::membraneSheet::stuck(const label i) const
-{
-    return
-        nodeTool_[i] >= 0
-     && tools_[nodeTool_[i]].law() == rigidTool::contactLaw::perfectStick;
-}
-
-
-void Foam::membraneSheet::contact
-(
-    const label i,
-    const label k,
-    const point& xs,
-    const vector& n,
-    const scalar o,
-    const label k0,
-    const scalar t,
-    const scalar dt,
-    const scalar dtn,
-    const pointField& xOld
-)
-{
-    const rigidTool& tool = tools_[k];
-
-    // In contact: the velocity corrected by the contact law, then the
-    // position made consistent with it (x = x_old + dt v), on or outside
-    // the tool's tangent plane moved out by the offset o
-    const vector vTool =
-        (tool.displacement(t) - tool.displacement(t - dt))/dt;
-    const vector vRel = v_[i] - vTool;
-    const scalar vn = vRel & n;
-    vector vNew = v_[i];
-
-    if (vn < 0)
-    {
-        const vector vt = vRel - vn*n;
-        const scalar magVt = mag(vt);
-
-        switch (tool.law())
-        {
-            case rigidTool::contactLaw::perfectStick:
-            {
-                vNew = vTool;
-                break;
-            }
-            case rigidTool::contactLaw::frictionless:
-            {
-                vNew = vTool + vt;
-                break;
-            }
-            case rigidTool::contactLaw::Coulomb:
-            {
-                const scalar dvt = tool.mu()*mag(vn);
-                if (magVt <= dvt)
-                {
-                    vNew = vTool;
-                }
-                else
-                {
-                    vNew = vTool + vt*(1 - dvt/magVt);
-                }
-                break;
-            }
-        }
-    }
-    else if (tool.law() == rigidTool::contactLaw::perfectStick)
-    {
-        vNew = vTool;
-    }
-
-    // With an offset, a node pressing on the tool (vn < 0) within the
-    // tolerance is put on the offset surface, so that it does not hover
-    // at the edge of the tolerance as the thickness changes
-    point xNew = xOld[i] + dt*vNew;
-    const scalar dNew = ((xNew - xs) & n) - o;
-    if (dNew < 0 || (o > 0 && vn < 0))
-    {
-        xNew -= dNew*n;
-    }
-    x_[i] = xNew;
-
-    if (tool.law() == rigidTool::contactLaw::perfectStick)
-    {
-        stickPosition_[i] = x_[i] - tool.displacement(t);
-    }
-
-    // Work of the contact force m (vNew - v)/dt_n over the corrected
-    // displacement (zero for a normal impulse on a node sliding on a
-    // fixed tool)
-    contactWork_ += (m_[i]/dtn)*((vNew - v_[i]) & (x_[i] - xOld[i]));
-
-    // A node arriving on the tool: the perfectly plastic impact
-    // dissipates m |dv|^2/2 (a node already in contact does not: its
-    // predicted velocity into the tool is the discrete form of the
-    // contact force, whose work is counted above)
-    if (k0 < 0)
-    {
-        dissipatedEnergy_ += 0.5*m_[i]*magSqr(vNew - v_[i]);
-    }
-    v_[i] = vNew;
-    nodeTool_[i] = k;
-    nodeContactNormal_[i] = n;
-
-    if (nodeContactTime_[i] < 0)
-    {
-        nodeContactTime_[i] = t;
-    }
-}
-
-
-void Foam::membraneSheet::squeeze
-(
-    const label i,
-    const label kA,
-    const label kB,
-    const point& xsA,
-    const point& xsB,
-    const vector& nA,
-    const vector& nB,
-    const label k0,
-    const scalar t,
-    const scalar dt,
-    const scalar dtn,
-    const pointField& xOld
-)
-{
-    const rigidTool& toolA = tools_[kA];
-    const rigidTool& toolB = tools_[kB];
-
-    // The mean normal, out of A towards B, and the mid-plane
-    vector nm = nA - nB;
-    nm /= max(mag(nm), VSMALL);
-    const point xm = 0.5*(xsA + xsB);
-
-    const vector vA =
-        (toolA.displacement(t) - toolA.displacement(t - dt))/dt;
-    const vector vB =
-        (toolB.displacement(t) - toolB.displacement(t - dt))/dt;
-    const vector vMean = 0.5*(vA + vB);
-
-    // Normal velocity: the mean of the tools'; tangential velocity
-    // relative to the tools' mean by tool A's contact law, the normal
-    // impulse being the change of the normal velocity
-    const vector vRel = v_[i] - vMean;
-    const scalar vn = vRel & nm;
-    const vector vt = vRel - vn*nm;
-    const scalar magVt = mag(vt);
-    vector vNew = vMean + vt;
-
-    switch (toolA.law())
-    {
-        case rigidTool::contactLaw::perfectStick:
-        {
-            vNew = vMean;
-            break;
-        }
-        case rigidTool::contactLaw::frictionless:
-        {
-            break;
-        }
-        case rigidTool::contactLaw::Coulomb:
-        {
-            const scalar dvt = toolA.mu()*mag(vn);
-            vNew = magVt <= dvt ? vMean : vMean + vt*(1 - dvt/magVt);
-            break;
-        }
-    }
-
-    // Position: the tangential motion of the step, normally on the
-    // mid-plane
-    point xNew = xOld[i] + dt*vNew;
-    xNew -= ((xNew - xm) & nm)*nm;
-    x_[i] = xNew;
-
-    if (toolA.law() == rigidTool::contactLaw::perfectStick)
-    {
-        stickPosition_[i] = x_[i] - toolA.displacement(t);
-    }
-
-    contactWork_ += (m_[i]/dtn)*((vNew - v_[i]) & (x_[i] - xOld[i]));
-    if (k0 < 0)
-    {
-        dissipatedEnergy_ += 0.5*m_[i]*magSqr(vNew - v_[i]);
-    }
-    v_[i] = vNew;
-
-    nodeTool_[i] = kA;
-    nodeContactNormal_[i] = nA;
-    nodeTool2_[i] = kB;
-    nodeContactNormal2_[i] = nB;
-    if (nodeContactTime_[i] < 0)
-    {
-        nodeContactTime_[i] = t;
-    }
-    ++nSqueezed_;
-}
-
-
-bool Foam::membraneSheet::nearTool
-(
-    const label i,
-    const label k,
-    const scalar t,
-    const vector& dk,
-    const scalar o,
-    const scalar tol,
-    point& xs,
-    vector& n
-)
-{
-    const vector r = x_[i] - dk;
-    scalar& D = toolDistance_[k][i];
-    if (D >= 0 && D - mag(r - toolRelative_[k][i]) > o + tol)
-    {
-        return false;
-    }
-    toolRelative_[k][i] = r;
-    return tools_[k].nearest(x_[i], t, xs, n, D);
-}
-
-
 void Foam::membraneSheet::applyTools
 (
     const scalar t,
@@ -1028,212 +800,15 @@ void Foam::membraneSheet::applyTools
     const pointField& xOld
 )
 {
-    if (tools_.empty())
+    if (tools().empty())
     {
         return;
     }
-
-    // Distance kept between each node's mid-surface and the tools
-    scalarField offset(x_.size(), 0);
-    if (contactOffset_ == contactOffsetType::halfThickness)
-    {
-        offset = 0.5*nodeThickness();
-    }
-
-    nodeTool2_ = -1;
-    nSqueezed_ = 0;
-
-    // The tools' displacements at t
-    vectorField dTool(tools_.size());
-    forAll(tools_, k)
-    {
-        dTool[k] = tools_[k].displacement(t);
-    }
-
-    forAll(x_, i)
-    {
-        // With the offset, a node within a thousandth of its thickness
-        // of the offset surface touches the tool: the thickness changes
-        // (stretch, temperature) move the offset surface every step
-        const scalar o = offset[i];
-        const scalar tol = contactTolerance_ + 2e-3*o;
-
-        // A clamped node does not move with a tool, but touches it
-        if (clamped_[i])
-        {
-            nodeTool_[i] = -1;
-            forAll(tools_, k)
-            {
-                point xs;
-                vector n;
-                if
-                (
-                    nearTool(i, k, t, dTool[k], o, tol, xs, n)
-                 && ((x_[i] - xs) & n) - o <= tol
-                )
-                {
-                    nodeTool_[i] = k;
-                    nodeContactNormal_[i] = n;
-                    if (nodeContactTime_[i] < 0)
-                    {
-                        nodeContactTime_[i] = t;
-                    }
-                    break;
-                }
-            }
-            continue;
-        }
-
-        const label k0 = nodeTool_[i];
-
-        // A stuck node follows its tool; with an offset, squeezed when
-        // another tool facing it comes closer than the node's thickness
-        if
-        (
-            k0 >= 0
-         && tools_[k0].law() == rigidTool::contactLaw::perfectStick
-        )
-        {
-            // (its work is that of the reaction, in evolve)
-            const rigidTool& tool = tools_[k0];
-            x_[i] = stickPosition_[i] + tool.displacement(t);
-            v_[i] = (tool.displacement(t) - tool.displacement(t - dt))/dt;
-
-            if (o > 0)
-            {
-                forAll(tools_, k)
-                {
-                    point xs;
-                    vector n;
-                    point xsA;
-                    vector nA;
-                    if
-                    (
-                        k != k0
-                     && nearTool(i, k, t, dTool[k], o, tol, xs, n)
-                     && ((x_[i] - xs) & n) - o <= tol
-                     && tool.nearest(x_[i], t, xsA, nA)
-                     && (n & nA) < 0
-                    )
-                    {
-                        squeeze
-                        (
-                            i, k0, k, xsA, xs, nA, n, k0,
-                            t, dt, dtn, xOld
-                        );
-                        break;
-                    }
-                }
-            }
-            continue;
-        }
-
-        nodeTool_[i] = -1;
-
-        // The tools the node touches (within the offset), the deepest
-        // first
-        label kA = -1;
-        label kB = -1;
-        point xsA(Zero), xsB(Zero);
-        vector nA(Zero), nB(Zero);
-        scalar dA = GREAT;
-        scalar dB = GREAT;
-
-        forAll(tools_, k)
-        {
-            point xs;
-            vector n;
-            if (!nearTool(i, k, t, dTool[k], o, tol, xs, n))
-            {
-                continue;
-            }
-
-            const scalar dn = ((x_[i] - xs) & n) - o;
-            if (dn > tol)
-            {
-                continue;
-            }
-
-            // Without an offset: the first tool touched, as before
-            if (contactOffset_ == contactOffsetType::none)
-            {
-                kA = k;
-                xsA = xs;
-                nA = n;
-                break;
-            }
-
-            if (dn < dA)
-            {
-                kB = kA;
-                xsB = xsA;
-                nB = nA;
-                dB = dA;
-                kA = k;
-                xsA = xs;
-                nA = n;
-                dA = dn;
-            }
-            else if (dn < dB)
-            {
-                kB = k;
-                xsB = xs;
-                nB = n;
-                dB = dn;
-            }
-        }
-
-        if (kA < 0)
-        {
-            continue;
-        }
-
-        // Two tools facing each other closer than the node's thickness:
-        // midway between them
-        if
-        (
-            kB >= 0
-         && o > 0
-         && (nA & nB) < 0
-         && ((xsB - xsA) & nA) < 2*o + tol
-        )
-        {
-            squeeze(i, kA, kB, xsA, xsB, nA, nB, k0, t, dt, dtn, xOld);
-            continue;
-        }
-
-        contact(i, kA, xsA, nA, o, k0, t, dt, dtn, xOld);
-
-        // Still within the offset of the second tool
-        if (kB >= 0 && !stuck(i))
-        {
-            point xs;
-            vector n;
-            if
-            (
-                nearTool(i, kB, t, dTool[kB], o, tol, xs, n)
-             && ((x_[i] - xs) & n) - o <= tol
-            )
-            {
-                const vector nFirst = nodeContactNormal_[i];
-                contact(i, kB, xs, n, o, kA, t, dt, dtn, xOld);
-                nodeTool_[i] = kA;
-                nodeContactNormal_[i] = nFirst;
-                nodeTool2_[i] = kB;
-                nodeContactNormal2_[i] = n;
-            }
-        }
-    }
-
-    // Report the squeezed nodes: the first, then every new maximum of
-    // the run (at most one line per node)
-    if (nSqueezed_ > nSqueezedReported_)
-    {
-        Info<< "Time " << t << " s: " << nSqueezed_ << " node"
-            << (nSqueezed_ > 1 ? "s" : "") << " squeezed between two "
-            << "tools closer than their thickness, placed midway" << endl;
-        nSqueezedReported_ = nSqueezed_;
-    }
+    contact_->applyTools
+    (
+        t, dt, dtn, xOld, contact_->offset().offset(*this), m_, clamped_,
+        x_, v_, dissipatedEnergy_
+    );
 }
 
 
@@ -1389,33 +964,16 @@ Foam::membraneSheet::membraneSheet
     volume_(),
     clampedStretch_(),
     clampedCentre_(Zero),
-    tools_(),
-    contactOffset_
-    (
-        contactOffsetNames.getOrDefault
-        (
-            "contactOffset",
-            dict,
-            contactOffsetType::none
-        )
-    ),
+    contact_(),
     planeStrain_(false),
     planeStrainDir_(Zero),
     hasClamp_(false),
-    nSqueezed_(0),
-    nSqueezedReported_(0),
     X0_(aMesh.patch().localPoints()),
     x_(X0_),
     v_(X0_.size(), Zero),
     fInt_(X0_.size(), Zero),
     fExt_(X0_.size(), Zero),
     nodeArea_(X0_.size(), Zero),
-    nodeTool_(X0_.size(), -1),
-    stickPosition_(X0_.size(), Zero),
-    nodeContactTime_(X0_.size(), -1),
-    nodeContactNormal_(X0_.size(), Zero),
-    nodeTool2_(X0_.size(), -1),
-    nodeContactNormal2_(X0_.size(), Zero),
     faceT_(aMesh.nFaces(), T),
     faceX_(aMesh.nFaces(), 0),
     faceJ_(aMesh.nFaces(), 1),
@@ -1432,10 +990,8 @@ Foam::membraneSheet::membraneSheet
     dissipatedEnergy_(0),
     dissipationPending_(0),
     viscousPower_(0),
-    contactWork_(0),
     enclosedVolume_(0),
     referenceVolume_(0),
-    contactTolerance_(0),
     dtOld_(0),
     nSteps_(-1)
 {
@@ -1535,9 +1091,7 @@ Foam::membraneSheet::membraneSheet
     {
         Info<< planeStrainDir_;
     }
-    Info<< nl
-        << "    contactOffset " << contactOffsetNames[contactOffset_]
-        << (dict.found("contactOffset") ? "" : " (default)") << endl;
+    Info<< endl;
 
     if (!hasClamp_ && dict.found("clampedStretch"))
     {
@@ -1574,37 +1128,18 @@ Foam::membraneSheet::membraneSheet
     makeTriangles(h0i);
     makeMasses();
 
-    // Rigid tools
-    const dictionary* toolsDictPtr = dict.findDict("tools");
-    if (toolsDictPtr)
-    {
-        // Each entry of tools is a tool's sub-dictionary, checked by
-        // rigidTool; an entry that is not one is an error
-        wordList toolNames;
-        for (const entry& e : *toolsDictPtr)
-        {
-            if (e.isDict())
-            {
-                toolNames.append(e.keyword());
-            }
-        }
-        formFlow::keywordCheck::check(*toolsDictPtr, toolNames);
-
-        for (const entry& e : *toolsDictPtr)
-        {
-            if (e.isDict())
-            {
-                tools_.append
-                (
-                    new rigidTool(e.keyword(), e.dict(), mesh.time())
-                );
-            }
-        }
-    }
+    // Rigid tools, checked against the initial positions unless restarted
+    contact_.reset
+    (
+        new toolContact
+        (
+            aMesh, dict, mesh.time(), x_, triA0_, state != nullptr
+        )
+    );
 
     if (!hasClamp_)
     {
-        if (tools_.empty())
+        if (tools().empty())
         {
             WarningInFunction
                 << "No node of the sheet is clamped and there is no tool "
@@ -1614,44 +1149,11 @@ Foam::membraneSheet::membraneSheet
         else
         {
             Info<< "Unclamped sheet: it rests on or hangs from its "
-                << tools_.size() << " tool(s); no enclosed volume" << endl;
+                << tools().size() << " tool(s); no enclosed volume" << endl;
         }
     }
-
-    toolDistance_.setSize(tools_.size());
-    toolRelative_.setSize(tools_.size());
-    forAll(tools_, k)
-    {
-        toolDistance_[k].setSize(X0_.size(), -1);
-        toolRelative_[k].setSize(X0_.size(), Zero);
-    }
-
-    // Contact tolerance: a small fraction of the smallest element
-    scalar Lmin = GREAT;
-    forAll(triA0_, ti)
-    {
-        Lmin = min(Lmin, Foam::sqrt(triA0_[ti]));
-    }
-    contactTolerance_ = 1e-6*Lmin;
 
     const scalar t0 = mesh.time().value();
-    forAll(tools_, k)
-    {
-        if (state)
-        {
-            break;
-        }
-        forAll(x_, i)
-        {
-            if (tools_[k].inside(x_[i], t0, contactTolerance_))
-            {
-                FatalIOErrorInFunction(toolsDictPtr->subDict(tools_[k].name()))
-                    << "Tool " << tools_[k].name() << " starts inside the "
-                    << "sheet: node " << i << " at " << x_[i]
-                    << " is inside its surface" << exit(FatalIOError);
-            }
-        }
-    }
 
     // Reference volume, then the forces at the initial state
     calcForces(t0);
@@ -1806,10 +1308,12 @@ void Foam::membraneSheet::evolve(const scalar t, const scalar dt)
             // the loads on the node, and the tool's reaction
             externalWork_ +=
                 0.5*((fExtOld[i] + fExt_[i]) & (x_[i] - xOld[i]));
-            contactWork_ +=
+            contact_->addWork
+            (
                 0.5
                *((fIntOld[i] - fExtOld[i] + fInt_[i] - fExt_[i])
-               & (x_[i] - xOld[i]));
+               & (x_[i] - xOld[i]))
+            );
         }
         else
         {
@@ -1832,7 +1336,7 @@ void Foam::membraneSheet::evolve(const scalar t, const scalar dt)
         // Free nodes: the velocity at t + dt; nodes on a tool: the
         // half-step velocity (the tool removes the part into it)
         const vector vEnd =
-            nodeTool_[i] >= 0
+            nodeTool()[i] >= 0
           ? v_[i]
           : v_[i] + (0.5*dt)*((fExt_[i] - fInt_[i])/m_[i] - c*v_[i]);
         kineticEnergy_ += 0.5*m_[i]*magSqr(vEnd);
@@ -1992,30 +1496,6 @@ Foam::scalar Foam::membraneSheet::maxDisplacement() const
 }
 
 
-Foam::tmp<Foam::scalarField> Foam::membraneSheet::faceContact() const
-{
-    const faceList& faces = aMesh_.patch().localFaces();
-    tmp<scalarField> tc(new scalarField(faces.size(), 0));
-    scalarField& c = tc.ref();
-
-    forAll(faces, facei)
-    {
-        const face& f = faces[facei];
-        label n = 0;
-        for (const label a : f)
-        {
-            if (nodeTool_[a] >= 0)
-            {
-                ++n;
-            }
-        }
-        c[facei] = scalar(n)/f.size();
-    }
-
-    return tc;
-}
-
-
 void Foam::membraneSheet::faceContactHeat
 (
     scalarField& fPlus,
@@ -2026,74 +1506,16 @@ void Foam::membraneSheet::faceContactHeat
     scalarField& TMinus
 ) const
 {
-    const faceList& faces = aMesh_.patch().localFaces();
-    fPlus.setSize(faces.size(), 0);
-    fMinus.setSize(faces.size(), 0);
-    hPlus.setSize(faces.size(), 0);
-    TPlus.setSize(faces.size(), 0);
-    hMinus.setSize(faces.size(), 0);
-    TMinus.setSize(faces.size(), 0);
-
-    if (tools_.empty())
-    {
-        return;
-    }
-
-    forAll(faces, facei)
-    {
-        const face& f = faces[facei];
-        const vector nf = f.areaNormal(x_);
-
-        for (const label a : f)
-        for (label second = 0; second < 2; ++second)
-        {
-            // The node's tool, and a second one (squeezed between two)
-            const label k = second ? nodeTool2_[a] : nodeTool_[a];
-            if (k < 0)
-            {
-                continue;
-            }
-            const vector& nc =
-                second ? nodeContactNormal2_[a] : nodeContactNormal_[a];
-            const scalar hc = tools_[k].heatTransferCoeff()/f.size();
-
-            // The tool's outward normal faces the sheet: against the face
-            // normal, the tool is on the +n side
-            if ((nc & nf) < 0)
-            {
-                fPlus[facei] += 1.0/f.size();
-                hPlus[facei] += hc;
-                TPlus[facei] += hc*tools_[k].T();
-            }
-            else
-            {
-                fMinus[facei] += 1.0/f.size();
-                hMinus[facei] += hc;
-                TMinus[facei] += hc*tools_[k].T();
-            }
-        }
-
-        if (hPlus[facei] > 0)
-        {
-            TPlus[facei] /= hPlus[facei];
-        }
-        if (hMinus[facei] > 0)
-        {
-            TMinus[facei] /= hMinus[facei];
-        }
-    }
+    contact_->faceContactHeat
+    (
+        x_, fPlus, hPlus, TPlus, fMinus, hMinus, TMinus
+    );
 }
 
 
 Foam::scalar Foam::membraneSheet::contactFraction() const
 {
-    if (tools_.empty())
-    {
-        return 0;
-    }
-
-    const scalarField c(faceContact());
-    scalarField A(c.size(), 0);
+    scalarField A(aMesh_.nFaces(), 0);
     forAll(triPoints_, ti)
     {
         A[triFace_[ti]] +=
@@ -2101,7 +1523,7 @@ Foam::scalar Foam::membraneSheet::contactFraction() const
            *Foam::sqrt(max(det(triC_[ti]), VSMALL));
     }
 
-    return sum(c*A)/max(sum(A), VSMALL);
+    return contact_->contactFraction(A);
 }
 
 
@@ -2148,7 +1570,7 @@ Foam::string Foam::membraneSheet::checkState
     {
         K += 0.5*m_[i]*magSqr(v_[i]);
     }
-    const scalar W = mag(externalWork_) + mag(contactWork_);
+    const scalar W = mag(externalWork_) + mag(contactWork());
     if
     (
         !std::isfinite(K) || !std::isfinite(W)

@@ -104,22 +104,11 @@ Description
     dt = 2/(sqrt(omega^2 + (c_d/2)^2) + c_d/2), omega = 2 c/L,
     c_d = 16 eta/(rho L^2) + c.
 
-    Rigid tools (see rigidTool) are applied after every position update:
-    a node that would end the step inside a tool is put back on its
-    surface and its velocity is corrected by the tool's contact law.
-
-    Contact offset (entry contactOffset, default none): with
-    halfThickness the tools keep every node's mid-surface at half its
-    current thickness (the area-weighted average of the adjacent faces)
-    from their surface, on the side the node approaches from (outside the
-    tool; a node within a thousandth of its thickness of that offset
-    surface touches the tool, as the thickness changes move the surface
-    every step).  A node within the offset of two tools facing each other
-    (opposed normals) whose gap is below the node's thickness is placed
-    midway between the two surfaces, with the mean normal velocity of the
-    tools (no oscillation between them); the number of such squeezed
-    nodes is reported in the log when it first rises above zero, at every
-    new maximum, and when it returns to zero.
+    Rigid tools (entry tools, the contact offset contactOffset; see
+    toolContact, which owns them and the contact state) are applied after
+    every position update: a node that would end the step inside a tool
+    is put back on its surface and its velocity is corrected by the
+    tool's contact law.
 
     Plane strain (entry planeStrainDirection, a vector, default none):
     the component along that (unit) direction is removed from the
@@ -150,7 +139,7 @@ SourceFiles
 #include "FixedList.H"
 #include "vector2D.H"
 #include "symmTensor2D.H"
-#include "rigidTool.H"
+#include "toolContact.H"
 #include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -205,16 +194,6 @@ public:
 
         //- Names of the solid laws
         static const Enum<solidLawType> solidLawNames;
-
-        //- Distance kept by the tools from the mid-surface
-        enum class contactOffsetType
-        {
-            none,           //!< the mid-surface touches the tools
-            halfThickness   //!< half the current node thickness
-        };
-
-        //- Names of the contact offsets
-        static const Enum<contactOffsetType> contactOffsetNames;
 
 
 private:
@@ -293,11 +272,8 @@ private:
         //- Centroid of the clamped nodes in the reference state [m]
         point clampedCentre_;
 
-        //- Rigid tools
-        PtrList<rigidTool> tools_;
-
-        //- Distance of the mid-surface from the tools
-        const contactOffsetType contactOffset_;
+        //- The tools and the contact state of the nodes
+        autoPtr<toolContact> contact_;
 
         //- Plane strain: remove the motion along planeStrainDir_
         bool planeStrain_;
@@ -307,12 +283,6 @@ private:
 
         //- Is any node clamped?
         bool hasClamp_;
-
-        //- Nodes squeezed between two tools in the last step
-        label nSqueezed_;
-
-        //- Largest number of squeezed nodes reported so far
-        label nSqueezedReported_;
 
 
         // Nodes (local points of the faMesh patch)
@@ -347,31 +317,6 @@ private:
 
             //- Clamped nodes
             boolList clamped_;
-
-            //- Tool in contact with each node (-1: none)
-            labelList nodeTool_;
-
-            //- Node position relative to its tool while stuck [m]
-            vectorField stickPosition_;
-
-            //- Time of first contact of each node (-1: never) [s]
-            scalarField nodeContactTime_;
-
-            //- Outward tool normal at the contact point of each node
-            vectorField nodeContactNormal_;
-
-            //- Second tool in contact with each node (-1: none), e.g.
-            //  a node squeezed between two tools, and its normal
-            labelList nodeTool2_;
-            vectorField nodeContactNormal2_;
-
-            //- Per tool and node: a lower bound of the node's distance
-            //  outside the tool at its last search (-1: search) [m] and
-            //  the node's position relative to the tool then, so that
-            //  the search is skipped while the node cannot have reached
-            //  the tool (the distance is 1-Lipschitz)
-            List<scalarField> toolDistance_;
-            List<vectorField> toolRelative_;
 
 
         // Triangles
@@ -459,17 +404,11 @@ private:
             //- Viscous stress power [W]
             scalar viscousPower_;
 
-            //- Work done on the sheet by the tools' contact [J]
-            scalar contactWork_;
-
             //- Enclosed volume [m^3]
             scalar enclosedVolume_;
 
             //- Volume term of the reference position [m^3]
             scalar referenceVolume_;
-
-            //- Distance below which a node touches a tool [m]
-            scalar contactTolerance_;
 
             //- Last half step [s]
             scalar dtOld_;
@@ -545,8 +484,11 @@ private:
         //  volume at the current positions and time t
         void calcForces(const scalar t);
 
-        //- Is node i stuck to a perfectStick tool?
-        bool stuck(const label i) const;
+        //- Is node i stuck to a tool?
+        bool stuck(const label i) const
+        {
+            return contact_->stuck(i);
+        }
 
         //- Apply the tools to the new positions (t the new time, dt the
         //  position step, dtn the velocity step, xOld the old positions)
@@ -561,65 +503,8 @@ private:
         //- Current unit normal of every node (area weighted)
         tmp<vectorField> nodeNormals() const;
 
-        //- Current thickness of every node [m]: the average of the
-        //  adjacent faces, weighted by their deformed area
-        tmp<scalarField> nodeThickness() const;
-
         //- Remove the motion along the plane-strain direction
         void applyPlaneStrain();
-
-        //- Nearest point xs and normal n of tool k (displaced by dk at
-        //  time t) to node i; false when not found or, from the cached
-        //  distance, certainly farther than o plus the tolerance tol
-        bool nearTool
-        (
-            const label i,
-            const label k,
-            const scalar t,
-            const vector& dk,
-            const scalar o,
-            const scalar tol,
-            point& xs,
-            vector& n
-        );
-
-        //- Contact of node i with tool k (nearest point xs, normal n) at
-        //  the offset o [m]: velocity corrected by the contact law, the
-        //  position made consistent (x = xOld + dt v) and kept at o
-        //  outside the surface; k0 the node's tool before the step
-        void contact
-        (
-            const label i,
-            const label k,
-            const point& xs,
-            const vector& n,
-            const scalar o,
-            const label k0,
-            const scalar t,
-            const scalar dt,
-            const scalar dtn,
-            const pointField& xOld
-        );
-
-        //- Node i squeezed between tools kA and kB (nearest points xsA,
-        //  xsB, normals nA, nB, facing each other): placed midway, with
-        //  the tools' mean normal velocity and the tangential velocity of
-        //  tool kA's contact law
-        void squeeze
-        (
-            const label i,
-            const label kA,
-            const label kB,
-            const point& xsA,
-            const point& xsB,
-            const vector& nA,
-            const vector& nB,
-            const label k0,
-            const scalar t,
-            const scalar dt,
-            const scalar dtn,
-            const pointField& xOld
-        );
 
 public:
 
@@ -679,16 +564,22 @@ public:
                 return X0_;
             }
 
+            //- The tools and the contact state
+            const toolContact& contact() const
+            {
+                return *contact_;
+            }
+
             //- Tool in contact with each node (-1: none)
             const labelList& nodeTool() const
             {
-                return nodeTool_;
+                return contact_->nodeTool();
             }
 
             //- The tools
             const PtrList<rigidTool>& tools() const
             {
-                return tools_;
+                return contact_->tools();
             }
 
             //- Number of faces (membrane elements)
@@ -730,7 +621,7 @@ public:
             //- Work of the contact forces [J]
             scalar contactWork() const
             {
-                return contactWork_;
+                return contact_->work();
             }
 
             //- Enclosed volume [m^3] (the sheet must be clamped)
@@ -743,17 +634,11 @@ public:
                 return hasClamp_;
             }
 
-            //- Contact offset of the tools
-            contactOffsetType contactOffset() const
-            {
-                return contactOffset_;
-            }
-
             //- Number of nodes squeezed between two tools in the last
             //  step (contactOffset halfThickness)
             label nSqueezed() const
             {
-                return nSqueezed_;
+                return contact_->nSqueezed();
             }
 
             //- Largest displacement of a node [m]
@@ -763,10 +648,17 @@ public:
             scalar contactFraction() const;
 
             //- Contact fraction of every face (nodes in contact/nodes)
-            tmp<scalarField> faceContact() const;
+            tmp<scalarField> faceContact() const
+            {
+                return contact_->faceContact();
+            }
 
             //- Current thickness of every face [m]
             tmp<scalarField> faceThickness() const;
+
+            //- Current thickness of every node [m]: the average of the
+            //  adjacent faces, weighted by their deformed area
+            tmp<scalarField> nodeThickness() const;
 
             //- Check the state against the bounds of a time to keep
             //  (issue 17): finite positions and velocities, a positive

@@ -104,7 +104,7 @@ void Foam::membraneSheet::updateFields
         scalar tFirst = -1;
         for (const label a : faces[facei])
         {
-            const scalar ta = nodeContactTime_[a];
+            const scalar ta = contact_->nodeContactTime()[a];
             if (ta >= 0 && (tFirst < 0 || ta < tFirst))
             {
                 tFirst = ta;
@@ -173,7 +173,6 @@ void Foam::membraneSheet::writeState(Ostream& os) const
     os.writeEntry("dissipatedEnergy", dissipatedEnergy_);
     os.writeEntry("dissipationPending", dissipationPending_);
     os.writeEntry("viscousPower", viscousPower_);
-    os.writeEntry("contactWork", contactWork_);
     os.writeEntry("enclosedVolume", enclosedVolume_);
     os.writeEntry("referenceVolume", referenceVolume_);
     os.writeEntry("X0", X0_);
@@ -183,10 +182,7 @@ void Foam::membraneSheet::writeState(Ostream& os) const
     os.writeEntry("fInt", fInt_);
     os.writeEntry("fExt", fExt_);
     os.writeEntry("nodeArea", nodeArea_);
-    os.writeEntry("nodeTool", nodeTool_);
-    os.writeEntry("stickPosition", stickPosition_);
-    os.writeEntry("nodeContactTime", nodeContactTime_);
-    os.writeEntry("nodeContactNormal", nodeContactNormal_);
+    contact_->writeState(os);
     write2D("triC", triC_);
     write2D("triS", triS_);
     os.writeEntry("triEta", triEta_);
@@ -232,7 +228,6 @@ void Foam::membraneSheet::readState(const dictionary& state)
     dissipatedEnergy_ = state.get<scalar>("dissipatedEnergy");
     dissipationPending_ = state.get<scalar>("dissipationPending");
     viscousPower_ = state.get<scalar>("viscousPower");
-    contactWork_ = state.get<scalar>("contactWork");
     if (!refined)
     {
         enclosedVolume_ = state.get<scalar>("enclosedVolume");
@@ -246,10 +241,7 @@ void Foam::membraneSheet::readState(const dictionary& state)
         fExt_ = state.get<vectorField>("fExt");
         nodeArea_ = state.get<vectorField>("nodeArea");
     }
-    nodeTool_ = state.get<labelList>("nodeTool");
-    stickPosition_ = state.get<vectorField>("stickPosition");
-    nodeContactTime_ = state.get<scalarField>("nodeContactTime");
-    nodeContactNormal_ = state.get<vectorField>("nodeContactNormal");
+    contact_->readState(state);
     if (!refined)
     {
         read2D("triC", triC_);

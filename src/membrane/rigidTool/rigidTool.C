@@ -25,17 +25,6 @@ License
 #include <sstream>
 #include <cstdint>
 
-// * * * * * * * * * * * * * * * Static Data * * * * * * * * * * * * * * * * //
-
-const Foam::Enum<Foam::rigidTool::contactLaw>
-Foam::rigidTool::contactLawNames
-({
-    { contactLaw::perfectStick, "perfectStick" },
-    { contactLaw::Coulomb, "Coulomb" },
-    { contactLaw::frictionless, "frictionless" },
-});
-
-
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 Foam::fileName Foam::rigidTool::checkedFile
@@ -344,8 +333,9 @@ Foam::word Foam::rigidTool::checkedName
     const dictionary& dict
 )
 {
-    // The entries read by the constructor and checkSurface (mu with the
-    // Coulomb law only; displacement a Function1)
+    // The entries read by the constructor, checkSurface and the contact
+    // law (mu by Coulomb only, accepted and unused with the other laws as
+    // before; displacement a Function1)
     wordList valid
     ({
         "file", "contactLaw", "mu", "searchDistance", "heatTransferCoeff",
@@ -377,15 +367,14 @@ Foam::rigidTool::rigidTool
     ),
     search_(surface_),
     displacement_(),
-    law_(contactLawNames.get("contactLaw", dict)),
-    mu_(0),
+    law_(contactLaw::New(dict)),
     searchDistance_(0),
     heatTransferCoeff_(0),
     T_(0),
     open_(false)
 {
     Info<< "Tool " << name_ << ": " << surface_.size() << " triangles, "
-        << "contact law " << contactLawNames[law_] << endl;
+        << "contact law " << law_->type() << endl;
 
     if (surface_.empty())
     {
@@ -399,11 +388,6 @@ Foam::rigidTool::rigidTool
         dict,
         runTime.constantPath()/"triSurface"/dict.get<fileName>("file")
     );
-
-    if (law_ == contactLaw::Coulomb)
-    {
-        mu_ = formFlow::readNonNegativeCoeff(dict, "mu");
-    }
 
     const boundBox bb(surface_.points(), false);
     searchDistance_ =

@@ -28,15 +28,9 @@ Description
     surface is inside the tool when (x - x_s).n < 0, with x_s the nearest
     surface point and n the normal of its triangle.
 
-    Contact laws (entry contactLaw), applied by membraneSheet to a node
-    that ends a step inside (or on) a tool:
-    - perfectStick: a node that touches the tool stays on it (seed 2
-      eqs. 17-18) and moves with it;
-    - Coulomb: its normal velocity into the tool is removed and its
-      tangential velocity relative to the tool reduced by mu |v_n| (the
-      friction impulse bounded by mu times the normal contact impulse,
-      eq. 19); it sticks when |v_t| <= mu |v_n|;
-    - frictionless: as Coulomb with mu = 0.
+    The contact law (entry contactLaw: perfectStick, Coulomb,
+    frictionless; see contactLaw) is applied by toolContact to a node
+    that ends a step inside (or on) a tool.
     The position is then made consistent with the corrected velocity,
     x = x_old + dt v, and put on the tool's tangent plane if still inside.
     On the rim of an open surface (nearest point on a boundary edge) a
@@ -71,7 +65,7 @@ SourceFiles
 #include "triSurface.H"
 #include "triSurfaceSearch.H"
 #include "Function1.H"
-#include "Enum.H"
+#include "contactLaw.H"
 #include "Time.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -85,24 +79,6 @@ namespace Foam
 
 class rigidTool
 {
-public:
-
-    // Public Data Types
-
-        //- Contact laws
-        enum class contactLaw
-        {
-            perfectStick,
-            Coulomb,
-            frictionless
-        };
-
-        //- Names of the contact laws
-        static const Enum<contactLaw> contactLawNames;
-
-
-private:
-
     // Private Data
 
         //- Name of the tool (its sub-dictionary of tools)
@@ -117,11 +93,8 @@ private:
         //- Rigid displacement vs time [m]; null: fixed tool
         autoPtr<Function1<vector>> displacement_;
 
-        //- Contact law
-        contactLaw law_;
-
-        //- Coulomb friction coefficient [-]
-        scalar mu_;
+        //- Contact law of the sheet on the tool
+        autoPtr<contactLaw> law_;
 
         //- Largest distance searched for contact [m]
         scalar searchDistance_;
@@ -185,16 +158,10 @@ public:
             return name_;
         }
 
-        //- Contact law
-        contactLaw law() const
+        //- Contact law of the sheet on the tool
+        const contactLaw& law() const
         {
-            return law_;
-        }
-
-        //- Coulomb friction coefficient [-] (0 when frictionless)
-        scalar mu() const
-        {
-            return mu_;
+            return *law_;
         }
 
         //- Heat-transfer coefficient of the contact [W/(m^2 K)]
