@@ -57,37 +57,18 @@ bool Foam::toolContact::nearTool
 }
 
 
-void Foam::toolContact::contact
+void Foam::toolContact::touch
 (
     const label i,
     const label k,
-    const point& xs,
     const vector& n,
-    const scalar o,
+    const vector& vNew,
     const label k0,
     const step& s
 )
 {
     const rigidTool& tool = tools_[k];
     vector& v = s.v[i];
-
-    // In contact: the velocity corrected by the contact law, then the
-    // position made consistent with it (x = x_old + dt v), on or outside
-    // the tool's tangent plane moved out by the offset o
-    const vector vTool = toolVelocity(k, s.t, s.dt);
-    const scalar vn = (v - vTool) & n;
-    const vector vNew = tool.law().contact(v, vTool, n);
-
-    // With an offset, a node pressing on the tool (vn < 0) within the
-    // tolerance is put on the offset surface, so that it does not hover
-    // at the edge of the tolerance as the thickness changes
-    point xNew = s.xOld[i] + s.dt*vNew;
-    const scalar dNew = ((xNew - xs) & n) - o;
-    if (dNew < 0 || (o > 0 && vn < 0))
-    {
-        xNew -= dNew*n;
-    }
-    s.x[i] = xNew;
 
     if (tool.law().stick())
     {
@@ -118,6 +99,42 @@ void Foam::toolContact::contact
 }
 
 
+void Foam::toolContact::contact
+(
+    const label i,
+    const label k,
+    const point& xs,
+    const vector& n,
+    const scalar o,
+    const label k0,
+    const step& s
+)
+{
+    const rigidTool& tool = tools_[k];
+    const vector& v = s.v[i];
+
+    // In contact: the velocity corrected by the contact law, then the
+    // position made consistent with it (x = x_old + dt v), on or outside
+    // the tool's tangent plane moved out by the offset o
+    const vector vTool = toolVelocity(k, s.t, s.dt);
+    const scalar vn = (v - vTool) & n;
+    const vector vNew = tool.law().contact(v, vTool, n);
+
+    // With an offset, a node pressing on the tool (vn < 0) within the
+    // tolerance is put on the offset surface, so that it does not hover
+    // at the edge of the tolerance as the thickness changes
+    point xNew = s.xOld[i] + s.dt*vNew;
+    const scalar dNew = ((xNew - xs) & n) - o;
+    if (dNew < 0 || (o > 0 && vn < 0))
+    {
+        xNew -= dNew*n;
+    }
+    s.x[i] = xNew;
+
+    touch(i, k, n, vNew, k0, s);
+}
+
+
 void Foam::toolContact::squeeze
 (
     const label i,
@@ -132,7 +149,7 @@ void Foam::toolContact::squeeze
 )
 {
     const rigidTool& toolA = tools_[kA];
-    vector& v = s.v[i];
+    const vector& v = s.v[i];
 
     // The mean normal, out of A towards B, and the mid-plane
     vector nm = nA - nB;
@@ -152,26 +169,9 @@ void Foam::toolContact::squeeze
     xNew -= ((xNew - xm) & nm)*nm;
     s.x[i] = xNew;
 
-    if (toolA.law().stick())
-    {
-        stickPosition_[i] = s.x[i] - toolA.displacement(s.t);
-    }
-
-    work_ += (s.m[i]/s.dtn)*((vNew - v) & (s.x[i] - s.xOld[i]));
-    if (k0 < 0)
-    {
-        s.dissipated += 0.5*s.m[i]*magSqr(vNew - v);
-    }
-    v = vNew;
-
-    nodeTool_[i] = kA;
-    nodeContactNormal_[i] = nA;
+    touch(i, kA, nA, vNew, k0, s);
     nodeTool2_[i] = kB;
     nodeContactNormal2_[i] = nB;
-    if (nodeContactTime_[i] < 0)
-    {
-        nodeContactTime_[i] = s.t;
-    }
     ++nSqueezed_;
 }
 

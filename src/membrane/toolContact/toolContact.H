@@ -159,6 +159,20 @@ class toolContact
             vector& n
         );
 
+        //- Node i, at its corrected position, touches tool k (normal n)
+        //  with the corrected velocity vNew: the stick position, the
+        //  work of the impulse, the impact dissipation (k0 < 0: a node
+        //  arriving), the contact state
+        void touch
+        (
+            const label i,
+            const label k,
+            const vector& n,
+            const vector& vNew,
+            const label k0,
+            const step& s
+        );
+
         //- Contact of node i with tool k (nearest point xs, normal n) at
         //  the offset o [m]: velocity corrected by the contact law, the
         //  position made consistent (x = xOld + dt v) and kept at o
