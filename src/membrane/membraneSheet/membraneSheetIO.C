@@ -108,7 +108,7 @@ void Foam::membraneSheet::updateFields
         scalar tFirst = -1;
         for (const label a : faces[facei])
         {
-            const scalar ta = nodeContactTime_[a];
+            const scalar ta = contact_->nodeContactTime()[a];
             if (ta >= 0 && (tFirst < 0 || ta < tFirst))
             {
                 tFirst = ta;
@@ -177,7 +177,6 @@ void Foam::membraneSheet::writeState(Ostream& os) const
     os.writeEntry("dissipatedEnergy", dissipatedEnergy_);
     os.writeEntry("dissipationPending", dissipationPending_);
     os.writeEntry("viscousPower", viscousPower_);
-    os.writeEntry("contactWork", contactWork_);
     os.writeEntry("enclosedVolume", enclosedVolume_);
     os.writeEntry("referenceVolume", referenceVolume_);
     os.writeEntry("X0", X0_);
@@ -187,10 +186,7 @@ void Foam::membraneSheet::writeState(Ostream& os) const
     os.writeEntry("fInt", fInt_);
     os.writeEntry("fExt", fExt_);
     os.writeEntry("nodeArea", nodeArea_);
-    os.writeEntry("nodeTool", nodeTool_);
-    os.writeEntry("stickPosition", stickPosition_);
-    os.writeEntry("nodeContactTime", nodeContactTime_);
-    os.writeEntry("nodeContactNormal", nodeContactNormal_);
+    contact_->writeState(os);
     write2D("triC", triC_);
     write2D("triS", triS_);
     os.writeEntry("triEta", triEta_);
@@ -236,7 +232,6 @@ void Foam::membraneSheet::readState(const dictionary& state)
     dissipationPending_ =
         sheetState::get<scalar>(state, "dissipationPending");
     viscousPower_ = sheetState::get<scalar>(state, "viscousPower");
-    contactWork_ = sheetState::get<scalar>(state, "contactWork");
     if (!refined)
     {
         enclosedVolume_ = sheetState::get<scalar>(state, "enclosedVolume");
@@ -250,11 +245,7 @@ void Foam::membraneSheet::readState(const dictionary& state)
         fExt_ = sheetState::get<vectorField>(state, "fExt");
         nodeArea_ = sheetState::get<vectorField>(state, "nodeArea");
     }
-    nodeTool_ = sheetState::get<labelList>(state, "nodeTool");
-    stickPosition_ = sheetState::get<vectorField>(state, "stickPosition");
-    nodeContactTime_ = sheetState::get<scalarField>(state, "nodeContactTime");
-    nodeContactNormal_ =
-        sheetState::get<vectorField>(state, "nodeContactNormal");
+    contact_->readState(state);
     if (!refined)
     {
         read2D("triC", triC_);

@@ -48,13 +48,9 @@ Foam::wordList Foam::membraneSheetState::keys() const
         // The sheet: counters and energies
         "nSteps", "dtOld", "externalWork", "internalEnergy",
         "kineticEnergy", "dissipatedEnergy", "dissipationPending",
-        "viscousPower", "contactWork", "enclosedVolume", "referenceVolume",
+        "viscousPower", "enclosedVolume", "referenceVolume",
         // Its nodes and faces
-        "X0", "h0", "x", "v", "faceT", "faceX",
-
-        // --- Contact state of the nodes (moves to the contact's owner)
-        "nodeTool", "stickPosition", "nodeContactTime", "nodeContactNormal"
-        // --- end contact
+        "X0", "h0", "x", "v", "faceT", "faceX"
     });
 }
 
@@ -80,60 +76,6 @@ void Foam::membraneSheetState::map
     mapNodeEntry<vector>(state, "x", m);
     mapNodeEntry<vector>(state, "v", m);
 
-    // --- Contact state of the nodes (moves to the contact's owner): a new
-    //     node is stuck when all its parents are stuck to the same tool,
-    //     at the weighted stick position; touched when all were
-    {
-        const labelList tool(get<labelList>(state, "nodeTool"));
-        const vectorField stick(get<vectorField>(state, "stickPosition"));
-        const scalarField tc(get<scalarField>(state, "nodeContactTime"));
-        const vectorField nc(get<vectorField>(state, "nodeContactNormal"));
-
-        const List<sheetRefinement::nodeWeightList>& weights = m.weights();
-        const label nNew = weights.size();
-        labelList toolN(nNew, -1);
-        vectorField stickN(nNew, Zero);
-        scalarField tcN(nNew, -1);
-        vectorField ncN(nNew, Zero);
-        label nStuckNew = 0;
-        forAll(weights, i)
-        {
-            const sheetRefinement::nodeWeightList& w = weights[i];
-            label k = tool[w[0].first()];
-            scalar tFirst = 0;
-            bool touched = true;
-            vector nSum(Zero);
-            for (const auto& wj : w)
-            {
-                const label j = wj.first();
-                if (tool[j] != k)
-                {
-                    k = -1;
-                }
-                touched = touched && tc[j] >= 0;
-                tFirst = max(tFirst, tc[j]);
-                stickN[i] += wj.second()*stick[j];
-                nSum += wj.second()*nc[j];
-            }
-            toolN[i] = k;
-            if (touched)
-            {
-                tcN[i] = tFirst;
-                ncN[i] = nSum/max(mag(nSum), VSMALL);
-            }
-            if (k >= 0 && w.size() > 1)
-            {
-                ++nStuckNew;
-            }
-        }
-        state.set("nodeTool", m.localOrder(toolN));
-        state.set("stickPosition", m.localOrder(stickN));
-        state.set("nodeContactTime", m.localOrder(tcN));
-        state.set("nodeContactNormal", m.localOrder(ncN));
-        Info<< "New nodes in contact (all parents on the same tool): "
-            << nStuckNew << endl;
-    }
-    // --- end contact
 
     // The faces: children inherit
     mapFaceEntry<scalar>(state, "h0", m);

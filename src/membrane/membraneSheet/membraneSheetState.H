@@ -20,13 +20,12 @@ Description
     The owner (see sheetState) of the entries of the restart state that
     membraneSheet::writeState writes: the sheet's counters and energies,
     its nodes (reference and current positions, velocities, forces), its
-    faces (reference thickness, temperature, crystallinity) and, in their
-    own groups, the contact state of the nodes and the law state of the
-    triangles and faces.
+    faces (reference thickness, temperature, crystallinity) and its
+    triangles (C, S, viscosity).  The contact state is toolContact's, the
+    frozen molten state membraneLaw's, the pressure sheetLoads'.
 
-    A refinement event maps the nodes by the refinement weights (a new
-    node stays stuck when all its parents are stuck to the same tool),
-    lets the children inherit their parent's face entries and drops the
+    A refinement event maps the nodes by the refinement weights, lets the
+    children inherit their parent's face entries and drops the
     forces, nodal areas and triangle entries: the solver recomputes them
     from the positions ("refined" state).
 
