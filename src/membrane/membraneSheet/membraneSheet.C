@@ -19,6 +19,7 @@ License
 #include "polymerMaterial.H"
 #include "coefficients.H"
 #include "keywordCheck.H"
+#include "massScaling.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -294,59 +295,26 @@ void Foam::membraneSheet::makeTriangles(const scalarField& h0)
 
 void Foam::membraneSheet::makeMasses()
 {
-    triRho_.setSize(triPoints_.size(), rho_);
-
-    const dictionary* msDictPtr = dict_.findDict("massScaling");
-    if (msDictPtr)
+    // The triangles at rest: smallest height, law point and mass
+    List<membraneLaw::facePoint> f(triPoints_.size());
+    scalarField L(triPoints_.size());
+    scalarField mt(triPoints_.size());
+    forAll(triPoints_, t)
     {
-        // An unknown entry (a typo: deltaTT) is an error
-        formFlow::keywordCheck::check(*msDictPtr, {"deltaT"});
-
-        const scalar target =
-            formFlow::readPositiveCoeff(*msDictPtr, "deltaT");
-
-        scalar m0 = 0;
-        scalar added = 0;
-        label nScaled = 0;
-        scalar dtMin = GREAT;
-
-        forAll(triPoints_, t)
-        {
-            const FixedList<label, 3>& tp = triPoints_[t];
-            const point& x1 = X0_[tp[0]];
-            const point& x2 = X0_[tp[1]];
-            const point& x3 = X0_[tp[2]];
-            const scalar Lmax =
-                max(mag(x2 - x1), max(mag(x3 - x2), mag(x1 - x3)));
-            const scalar L = 2*triA0_[t]/Lmax;
-            // The law's viscosity at rest at the initial temperature
-            // (the sheet is molten at the start: X = 0, J = 1)
-            const membraneLaw::facePoint f(lawPoint(triFace_[t]));
-            const scalar eta0 = law_->restViscosity(f);
-            const scalar dte =
-                alpha_*law_->deltaT(f, L, 1, 1, rho_, eta0, damping_);
-            const scalar mt = rho_*triWeight_[t]*triA0_[t]*triH0_[t];
-            m0 += mt;
-            dtMin = min(dtMin, dte);
-
-            if (dte < target)
-            {
-                triRho_[t] = law_->scaledDensity
-                (
-                    f, L, rho_, eta0, damping_, alpha_, target, dte
-                );
-                added += (triRho_[t] - rho_)*mt/rho_;
-                ++nScaled;
-            }
-        }
-
-        Info<< "Mass scaling to deltaT " << target << " s (smallest "
-            << "element step " << dtMin << " s): " << nScaled << " of "
-            << triPoints_.size()
-            << " triangles scaled, added mass " << added << " kg ("
-            << 100*added/max(m0, VSMALL) << "% of " << m0 << " kg)"
-            << endl;
+        const FixedList<label, 3>& tp = triPoints_[t];
+        const point& x1 = X0_[tp[0]];
+        const point& x2 = X0_[tp[1]];
+        const point& x3 = X0_[tp[2]];
+        const scalar Lmax =
+            max(mag(x2 - x1), max(mag(x3 - x2), mag(x1 - x3)));
+        L[t] = 2*triA0_[t]/Lmax;
+        f[t] = lawPoint(triFace_[t]);
+        mt[t] = rho_*triWeight_[t]*triA0_[t]*triH0_[t];
     }
+    triRho_ = massScaling(dict_).densities
+    (
+        *law_, f, L, mt, rho_, alpha_, damping_
+    );
 
     m_.setSize(X0_.size(), 0);
     mPhys_.setSize(X0_.size(), 0);
@@ -1023,86 +991,6 @@ Foam::scalar Foam::membraneSheet::contactFraction() const
     }
 
     return contact_->contactFraction(A);
-}
-
-
-Foam::string Foam::membraneSheet::checkState
-(
-    const scalar kineticBound
-) const
-{
-    auto finiteVector = [](const vector& a)
-    {
-        return
-            std::isfinite(a.x()) && std::isfinite(a.y())
-         && std::isfinite(a.z());
-    };
-
-    forAll(x_, i)
-    {
-        if (!finiteVector(x_[i]))
-        {
-            return "node " + Foam::name(i) + " has a non-finite position";
-        }
-        if (!finiteVector(v_[i]))
-        {
-            return "node " + Foam::name(i) + " has a non-finite velocity";
-        }
-    }
-
-    const scalarField h(faceThickness());
-    forAll(h, facei)
-    {
-        if (!std::isfinite(h[facei]) || !(h[facei] > 0))
-        {
-            return
-                "face " + Foam::name(facei) + " has the thickness h = "
-              + Foam::name(h[facei]);
-        }
-    }
-
-    // The kinetic energy of the half-step velocities: the one the counted
-    // work has produced (kineticEnergy() adds the half step of the
-    // current forces, whose work is counted in the next step)
-    scalar K = 0;
-    forAll(v_, i)
-    {
-        K += 0.5*m_[i]*magSqr(v_[i]);
-    }
-    const scalar W = mag(externalWork_) + mag(contactWork());
-    if
-    (
-        !std::isfinite(K) || !std::isfinite(W)
-     || !std::isfinite(internalEnergy_)
-    )
-    {
-        return "the energies are not finite";
-    }
-    // Round-off floor: a millionth of the kinetic energy of the whole
-    // sheet moving by its smallest element length every step (a sheet
-    // at rest after one step holds about 1e-31 J of round-off)
-    scalar M = 0;
-    forAll(m_, i)
-    {
-        M += m_[i];
-    }
-    scalar A0min = GREAT;
-    forAll(triA0_, ti)
-    {
-        A0min = min(A0min, triA0_[ti]);
-    }
-    const scalar floorK =
-        dtOld_ > 0 ? 1e-6*M*A0min/sqr(dtOld_) : VSMALL;
-
-    if (K > kineticBound*W + floorK)
-    {
-        return
-            "the kinetic energy " + Foam::name(K) + " J exceeds "
-          + Foam::name(kineticBound) + " times the work done on the sheet, "
-          + Foam::name(W) + " J (energy from nothing: an unstable step)";
-    }
-
-    return string();
 }
 
 

@@ -126,6 +126,7 @@ Description
 SourceFiles
     membraneSheet.C
     membraneSheetIO.C
+    membraneSheetCheck.C
 
 \*---------------------------------------------------------------------------*/
 
