@@ -4,8 +4,9 @@
   (toolContact/contactOffsets) are selected from their run-time tables:
   an unknown name is a FatalIOError naming the entry, the file and every
   entry of the table.
-- Coulomb reads its friction coefficient mu (required); mu given to
-  another law is accepted and unused, as before the split.
+- Coulomb reads its friction coefficient frictionCoeff (required; mu, its
+  former name, still read, not both); mu given to another law is accepted
+  and unused, as before the split.
 - The design: no source file outside a law's own folder names a law, so
   that a new law is one folder plus one Make/files line (no switch on
   law names anywhere).
@@ -61,6 +62,28 @@ def test_coulomb_needs_mu(tmp_path, foam_env):
     log = mesh_and_run(foam_env, case, expect_fail=True)
     assert "FOAM FATAL IO ERROR" in log
     assert "mu" in log and "membraneProperties" in log
+
+
+def test_frictionCoeff_equals_former_mu(tmp_path, foam_env):
+    """frictionCoeff and its former name mu give the same run to the last
+    digit (the same number read under either name)."""
+    runs = {}
+    for key in ("frictionCoeff", "mu"):
+        case = plate_case(tmp_path, key, "contactLaw Coulomb; %s 0.3;" % key)
+        mesh_and_run(foam_env, case)
+        runs[key] = read_monitor(case)
+    assert len(runs["mu"]["time"]) > 1
+    assert max(runs["mu"]["contactFraction"]) > 0
+    for column in runs["mu"]:
+        assert list(runs["frictionCoeff"][column]) == list(runs["mu"][column])
+
+
+def test_frictionCoeff_and_mu_refused_together(tmp_path, foam_env):
+    case = plate_case(tmp_path, "both",
+                      "contactLaw Coulomb; frictionCoeff 0.3; mu 0.3;")
+    log = mesh_and_run(foam_env, case, expect_fail=True)
+    assert "FOAM FATAL IO ERROR" in log
+    assert "frictionCoeff" in log and "former name mu" in log
 
 
 @pytest.mark.parametrize("law", ["frictionless", "perfectStick"])

@@ -354,7 +354,7 @@ def _nearest(key, valid):
     return min(valid, key=lambda w: dist(key, w))
 
 
-TOOL_ENTRIES = ["file", "contactLaw", "mu", "searchDistance",
+TOOL_ENTRIES = ["file", "contactLaw", "frictionCoeff", "mu", "searchDistance",
                 "heatTransferCoeff", "T", "closed", "displacement",
                 "displacementCoeffs"]
 

@@ -12,7 +12,7 @@ Description
     neighbour, the run ends at that written time; the utility refineSheet
     then rebuilds the refined sheet in that time directory and the solver
     continues from it (startFrom latestTime; the Allrun loop of the
-    rectangularContainer tutorial).  Events at write times keep the write
+    acrylicContainer tutorial).  Events at write times keep the write
     grid of the controlDict across the restarts (OpenFOAM counts the
     write interval from the start time of a run).  The faMesh cannot be
     refined in place: an event costs the rebuild and a start-up.

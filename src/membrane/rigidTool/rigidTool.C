@@ -334,12 +334,12 @@ Foam::word Foam::rigidTool::checkedName
 )
 {
     // The entries read by the constructor, checkSurface and the contact
-    // law (mu by Coulomb only, accepted and unused with the other laws as
-    // before; displacement a Function1)
+    // law (frictionCoeff, or its former name mu, by Coulomb only, accepted
+    // and unused with the other laws as before; displacement a Function1)
     wordList valid
     ({
-        "file", "contactLaw", "mu", "searchDistance", "heatTransferCoeff",
-        "T", "closed"
+        "file", "contactLaw", "frictionCoeff", "mu", "searchDistance",
+        "heatTransferCoeff", "T", "closed"
     });
     valid.append(formFlow::keywordCheck::function1s({"displacement"}));
     formFlow::keywordCheck::check(dict, valid);

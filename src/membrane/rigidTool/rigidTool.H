@@ -45,7 +45,7 @@ Description
         {
             file            mould.stl;      // in constant/triSurface
             contactLaw      Coulomb;        // perfectStick|Coulomb|frictionless
-            mu              0.3;            // Coulomb only [-]
+            frictionCoeff   0.3;            // Coulomb only [-]
             searchDistance  0.01;           // [m], default 0.1 x box size
             displacement    table ((0 (0 0 0)) (1 (0 0 0.05)));  // [m]
             heatTransferCoeff 1000;         // [W/(m^2 K)], default 0

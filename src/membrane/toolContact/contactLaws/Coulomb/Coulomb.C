@@ -31,12 +31,40 @@ namespace contactLaws
 }
 
 
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::contactLaws::Coulomb::readFrictionCoeff
+(
+    const dictionary& dict
+)
+{
+    // mu is the former name of frictionCoeff: older cases keep working,
+    // and mu stays the viscosity's name everywhere else
+    const bool old = dict.found("mu", keyType::LITERAL);
+    if (old && dict.found("frictionCoeff", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Tool dictionary " << dict.name() << " gives both "
+            << "frictionCoeff and its former name mu: give frictionCoeff"
+            << exit(FatalIOError);
+    }
+    if (!old && !dict.found("frictionCoeff", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry frictionCoeff (the Coulomb friction coefficient, "
+            << "former name mu) missing from the tool dictionary "
+            << dict.name() << exit(FatalIOError);
+    }
+    return formFlow::readNonNegativeCoeff(dict, old ? "mu" : "frictionCoeff");
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::contactLaws::Coulomb::Coulomb(const dictionary& dict)
 :
     contactLaw(dict),
-    mu_(formFlow::readNonNegativeCoeff(dict, "mu"))
+    mu_(readFrictionCoeff(dict))
 {}
 
 

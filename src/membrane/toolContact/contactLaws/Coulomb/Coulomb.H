@@ -25,8 +25,10 @@ Description
 
     Entry of the tool's dictionary:
     \verbatim
-    mu      0.3;    // friction coefficient [-] >= 0
+    frictionCoeff   0.3;    // friction coefficient mu [-] >= 0
     \endverbatim
+
+    (mu, the entry's former name, is still read; not both.)
 
 SourceFiles
     Coulomb.C
@@ -57,6 +59,12 @@ class Coulomb
 
         //- Friction coefficient [-]
         const scalar mu_;
+
+
+    // Private Member Functions
+
+        //- Read frictionCoeff (or its former name mu) of the tool
+        static scalar readFrictionCoeff(const dictionary& dict);
 
 
 public:
