@@ -1,4 +1,4 @@
-"""The GMT hat section (tutorials/processChains/hatSection, seed 000 section 3).
+"""The GMT hat section (tutorials/processChains/hatSection, Doerr et al. section 3).
 
 Fast: the geometry of python/formflow/hatGeometry.py (the committed flow mesh
 is its output, the cavity area against the blockMesh cell volumes, the tool

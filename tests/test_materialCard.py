@@ -74,7 +74,7 @@ def test_flagship_tutorial_plots(tmp_path, foam_env):
             if table != "closureStates":
                 png = out / (table + ".png")
                 assert png.is_file() and png.stat().st_size > 5000, png
-    # The tutorial's own sampling was used: the melt temperature of seed 1
+    # The tutorial's own sampling was used: the melt temperature of Doerr et al.
     visc = np.loadtxt(out / "viscosity.csv", delimiter=",", skiprows=1)
     assert np.any(np.isclose(visc[:, 0], 560.45))
 

@@ -240,7 +240,7 @@ def test_blend_solid_state_plane_stress(tmp_path, foam_env):
     is stretched equibiaxially to l0, crystallises there (Kmax = 500/s:
     X > 0.01 after 0.2 ms, X = 1 to rounding after 20 ms), then is
     stretched further to l and held.  The in-plane Cauchy stress is the
-    plane-stress St. Venant-Kirchhoff stress of E - E(l0) (seed 000 eq. 9):
+    plane-stress St. Venant-Kirchhoff stress of E - E(l0) (Doerr et al. eq. 9):
     e = (l^2 - l0^2)/2, S = E e/(1 - nu), sigma = l^2 S/J with J = 1
     (rhoConst card)."""
     l0, lam, Kmax, n = 1.2, 1.5, 500.0, 2.0

@@ -601,7 +601,7 @@ def crystallising_blend_case(tmp_path, name, Kmax=5.0, n=2.0):
 
 
 def test_blend_equibiaxial(tmp_path, foam_env):
-    """GMT blend sigma = X sigma_solid + (1 - X) sigma_melt (seed 1): the
+    """GMT blend sigma = X sigma_solid + (1 - X) sigma_melt (Doerr et al.): the
     same stretch with the sheet crystallising isothermally at the peak of
     its Ziabicki rate; X from the written field."""
     Kmax, n = 5.0, 2.0

@@ -1,4 +1,4 @@
-"""Adaptive sheet refinement (issue 6, seed 2 section 2.6): refineSheet on
+"""Adaptive sheet refinement (issue 6, Dong et al. section 2.6): refineSheet on
 an analytic folded sheet, a roof of two planes meeting at the ridge x = 0
 at 10 degrees (each half tilted by 5 degrees), 10 x 4 quads.  Only the
 faces on either side of the ridge turn by more than 7 degrees to a

@@ -1,6 +1,6 @@
 """Solid-state stress (libformFlowSolidState) through materialCurves.
 
-St. Venant-Kirchhoff (seed 000, eq. 9): S = C : E with
+St. Venant-Kirchhoff (Doerr et al., eq. 9): S = C : E with
 E = (F^T F - Fmolten^T Fmolten)/2 and sigma = F S F^T / J.  The reference
 values are computed here independently with numpy: the fourth-order
 stiffness is built from the engineering constants, rotated to the global
@@ -307,7 +307,7 @@ def test_objectivity(material_curves, card):
 
 
 # --------------------------------------------------------------------------
-# Blend of the solid and molten stresses (seed 000, eq. 4)
+# Blend of the solid and molten stresses (Doerr et al., eq. 4)
 
 def test_blend(material_curves):
     run = material_curves(isotropic_card(),

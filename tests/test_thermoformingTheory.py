@@ -233,7 +233,7 @@ def test_balloon_small_strain():
 
 
 def test_ogden_mooney_rivlin_equivalence():
-    # Seed 2's convention: Ogden alpha (2, -2), mu = (2 C10, -2 C01).
+    # Dong et al.'s convention: Ogden alpha (2, -2), mu = (2 C10, -2 C01).
     # Equibiaxial stresses of REFERENCE.md agree to round-off.
     mu = (-1.14e4, -4.9e5)
     C10, C01 = tt.MooneyRivlinFromOgden(mu, (2, -2))

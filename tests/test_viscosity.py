@@ -3,7 +3,7 @@
 Every model of the viscosityLaw selection table (Newtonian, powerLaw, Cross,
 CrossWLF) is run on a card and compared with closed forms evaluated here in
 numpy.  The Cross-WLF form is that of the shared REFERENCE.md (with the
-minus sign the seed lost).
+minus sign Doerr et al. lost).
 
 Tolerances
 - REL_EXACT = 1e-12: the C++ and numpy evaluate the same closed form in

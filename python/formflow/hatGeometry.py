@@ -1,4 +1,4 @@
-"""Geometry of the GMT hat section, tutorials/processChains/hatSection (seed 000 section 3).
+"""Geometry of the GMT hat section, tutorials/processChains/hatSection (Doerr et al. section 3).
 
 The paper's Fig. 3 (the part with its dimensions) is not in the text, so the
 hat is chosen here; the numbers and why are in DEFAULTS and describe().
@@ -41,7 +41,7 @@ DEFAULTS = {
 }
 
 WHY = """\
-Hat section of tutorials/processChains/hatSection (seed 000 section 3; Fig. 3 has no
+Hat section of tutorials/processChains/hatSection (Doerr et al. section 3; Fig. 3 has no
 dimensions in the text, so they are chosen):
   crown 2 x {crownHalfWidth:.4f} m, walls {wallAngle:.0f} deg over a height of
   {height:.3f} m, flanges {flange:.4f} m; developed length of the cavity
@@ -221,7 +221,7 @@ def toolMould(which="lower", displacement=0.0, width=None, **kw):
     x, z = poly[:, 0], poly[:, 1]
     section = 0.5*abs(float(np.dot(x, np.roll(z, -1))
                             - np.dot(z, np.roll(x, -1))))
-    desc = (f"Hat-section {which} tool (hatGeometry, seed 000 section 3):"
+    desc = (f"Hat-section {which} tool (hatGeometry, Doerr et al. section 3):"
             f" the profile of describe() extended by the margin, closed"
             f" at z = {zCap:g} m, from y = {y0:g} to {y1:g} m, at the press"
             f" displacement {displacement:g} m.\n")

@@ -245,7 +245,7 @@ CUP_DEFAULTS = dict(a=0.030, Hd=0.040, halfWidth=0.060, wall=0.010,
                     nSegments=128)
 
 CUP_DESCRIPTION = """\
-Cylindrical female cup mould of seed 2, section 4.2 (acrylicCup):
+Cylindrical female cup mould of Dong et al., section 4.2 (acrylicCup):
   cavity radius a = {a:g} m, depth Hd = {Hd:g} m (sharp base corner),
   block {bw:g} x {bw:g} m, {wall:g} m above the base, {nSegments} segments.
 Why: the blank is 100 x 100 mm clamped on its edges, so the cavity must
@@ -286,7 +286,7 @@ CONTAINER_DEFAULTS = dict(Lx1=0.250, Ly1=0.110, z1=0.020, Lx2=0.229,
                           Ly2=0.089, Hc=0.045, margin=0.020, wall=0.010)
 
 CONTAINER_DESCRIPTION = """\
-Two-step rectangular container mould of seed 2, section 4.3
+Two-step rectangular container mould of Dong et al., section 4.3
 (acrylicContainer):
   opening (step 1) {Lx1:g} x {Ly1:g} m from z = 0 to z1 = {z1:g} m,
   waist ledge at z1 (zone A), step 2 {Lx2:g} x {Ly2:g} m from z1 to the

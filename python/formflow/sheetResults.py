@@ -291,7 +291,7 @@ def cutPlane(sheet, axis, value=0.0, offset=1e-7, along=None):
 def cupProfile(cut, a, h0, axis=0):
     """Split a cut through the cup's axis into its two halves and measure
     S from the cavity rim (where the profile crosses the horizontal
-    radius a at the flange) along the sheet, as seed 2 Figs. 12-13.
+    radius a at the flange) along the sheet, as Dong et al. Figs. 12-13.
     Returns a list of two dicts (S [m], t_t0 [-], face) for the halves
     from each rim to the axis."""
     mid = cut["mid"]

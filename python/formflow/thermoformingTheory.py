@@ -1,4 +1,4 @@
-"""Closed-form thickness estimates of thermoforming (seed 2, section 4).
+"""Closed-form thickness estimates of thermoforming (Dong et al., section 4).
 
 Geometric volume-balance results of the Williams (1970) kind for a sheet
 of incompressible material, used by the acrylic thermoforming tutorials
@@ -29,7 +29,7 @@ Clamped strip of half-width b (long rectangular window), plane strain
 Cylindrical female cup, radius a, depth Hd >= a, perfect stick
     WilliamsCup(a, Hd)             the three stages, thickness vs arc
                                    length S along the mould wall (Figs.
-                                   12-13 of seed 2), sheet volume of each
+                                   12-13 of Dong et al.), sheet volume of each
                                    stage
 Conical female mould
     conicalMould(S, H, alpha)      h(S)/h0 along the slant distance S
@@ -71,7 +71,7 @@ corner (u -> 0): perfect stick cannot fill a sharp corner.  The material
 laid down at u lies on the wall at depth Hd - u a and on the base at
 radius (1 - u) a, so the final profile is symmetric about the corner.
 
-Arc length S along the mould wall from the rim (seed 2's "bottom rim",
+Arc length S along the mould wall from the rim (Dong et al.'s "bottom rim",
 its cup is drawn upside down): the wall is 0 <= S <= Hd (depth z = S),
 the base Hd <= S <= Hd + a (radius rho = Hd + a - S).  Hence
     0 <= S <= Hd - a:   h/h0 = exp(-S/a)/2
@@ -263,7 +263,7 @@ class WilliamsCup:
 
     def thickness(self, S):
         """Final relative thickness t/t0 at the arc length S from the rim
-        along the mould wall (0 <= S <= Hd + a), as seed 2 Figs. 12-13."""
+        along the mould wall (0 <= S <= Hd + a), as Dong et al. Figs. 12-13."""
         S = np.asarray(S, dtype=float)
         a, Hd = self.a, self.Hd
         if np.any(S < -1e-12*a) or np.any(S > (Hd + a)*(1 + 1e-12)):
@@ -352,7 +352,7 @@ def neoHookeanPeakStretch():
 
 def MooneyRivlinFromOgden(mu, alpha):
     """(C10, C01) [Pa] of a two-term Ogden card with alpha = (2, -2):
-    W = sum mu_p/alpha_p (...) with mu = (2 C10, -2 C01) (seed 2's
+    W = sum mu_p/alpha_p (...) with mu = (2 C10, -2 C01) (Dong et al.'s
     PAM-FORM convention beta1 = 2 C10, beta2 = -2 C01)."""
     if len(mu) != 2 or tuple(alpha) != (2, -2):
         raise ValueError("needs a two-term Ogden card with alpha (2 -2)")

@@ -25,7 +25,7 @@ Description
         K(T) = Kmax exp(-4 ln2 (T - Tmax)^2 / D^2)           [1/s]
 
     D being the full width at half maximum of K(T), so K(Tmax +- D/2) =
-    Kmax/2.  (Seed 1, eq. 3, as printed lacks the square.)
+    Kmax/2.  (Doerr et al., eq. 3, as printed lacks the square.)
 
     Kmax, Tmax and D are fitted per DSC cooling rate.  With the optional
     coolingRateTable they are interpolated linearly in log(coolingRate)

@@ -19,7 +19,7 @@ Class
 Description
     The material card of a case, constant/materialProperties: one
     sub-dictionary per model family, the same file for a forming case and a
-    flow case (the seeds' unified material description).
+    flow case (the unified material description of Doerr et al.).
 
     \verbatim
     equationOfState  { model Tait;              TaitCoeffs { ... } }

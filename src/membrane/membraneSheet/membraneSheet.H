@@ -91,9 +91,9 @@ Description
     card's generalised Newtonian melt: plane-stress incompressible
     sigma = 2 eta (d + tr(d) I), eta = eta(T, sqrt(2 D:D), pRef), S pulled
     back with C) and blend (S = X S_hyperelastic + (1 - X) S_viscous with
-    the face's relative crystallinity X, the GMT form of seed 1).  With
+    the face's relative crystallinity X, the GMT form of Doerr et al.).  With
     solidLaw solidState the solid part of the blend is the card's
-    solidState family instead (seed 000 eq. 9): E_solid = (C3 - Cm)/2
+    solidState family instead (Doerr et al. eq. 9): E_solid = (C3 - Cm)/2
     with Cm = Fm^T Fm of the face at the onset of crystallisation (X above
     solidOnsetX; E_solid = 0 before), S = S(E_solid) under plane stress
     (E33 solved from S33 = 0; exact for the linear St. Venant-Kirchhoff

@@ -17,7 +17,7 @@ Class
     Foam::sheetRefinement
 
 Description
-    Adaptive refinement of the membrane sheet (seed 2 section 2.6): a face
+    Adaptive refinement of the membrane sheet (Dong et al. section 2.6): a face
     is split into 4 when the angle between its current normal and the
     normal of a neighbour (a face sharing an edge) exceeds maxAngle and
     its level is below maxLevel.  Sub-dictionary refinement of

@@ -17,7 +17,7 @@ Class
     Foam::solidStateModels::StVenantKirchhoff
 
 Description
-    St. Venant-Kirchhoff solid state (seed 000, eq. 9): the second
+    St. Venant-Kirchhoff solid state (Doerr et al., eq. 9): the second
     Piola-Kirchhoff stress is linear in the Green-Lagrange strain,
     S = C : E, with an orthotropic stiffness C in the material axes
     (e1, e2, e3 = e1 ^ e2).

@@ -18,7 +18,7 @@ Class
 
 Description
     Abstract base class of the solid-state (crystallised) stress of a
-    semi-crystalline polymer (seed 000, eqs. 4 and 9).
+    semi-crystalline polymer (Doerr et al., eqs. 4 and 9).
 
     The solid state is hyperelastic from the configuration in which the
     material crystallised: with F the deformation gradient and Fmolten the

@@ -31,7 +31,7 @@ Description
     \f]
 
     with eta0 = etaMax where A2 + T - T* <= 0 (the WLF form diverges
-    there; below T* it grows above D1 very fast).  The seed paper prints the
+    there; below T* it grows above D1 very fast).  Doerr et al. print the
     exponent without its minus sign; this is the standard form.
 
     Dictionary (viscosity, or its CrossWLFCoeffs sub-dictionary):

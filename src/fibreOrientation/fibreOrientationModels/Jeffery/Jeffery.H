@@ -29,7 +29,7 @@ Description
     \f]
     with L_ij = du_i/dx_j (OpenFOAM's fvc::grad(U) is L^T),
     W = (L - L^T)/2, D = (L + L^T)/2, gammaDot = sqrt(2 D:D) and A4 from
-    the selected orientationClosure.  (The seed paper's eq. 10 prints
+    the selected orientationClosure.  (Doerr et al.'s eq. 10 prints
     + 2 A4:D; the standard form, used here, has - 2 A4:D.)
 
     For lambda = 1 and CI = 0 a single fibre p follows the affine motion

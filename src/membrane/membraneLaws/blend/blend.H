@@ -18,11 +18,11 @@ Class
     Foam::membraneLaws::blend
 
 Description
-    The GMT form of the molten-to-solid sheet (seed 1): S = X S_solid +
+    The GMT form of the molten-to-solid sheet (Doerr et al.): S = X S_solid +
     (1 - X) J S_viscous with the face's relative crystallinity X.  The
     solid part (entry solidLaw) is the card's hyperelastic law (default;
     with its wrinkling, see membraneLaws::hyperelastic) or the card's
-    solidState family (seed 000 eq. 9): E_solid = (C3 - Cm)/2 with Cm =
+    solidState family (Doerr et al. eq. 9): E_solid = (C3 - Cm)/2 with Cm =
     Fm^T Fm of the face at the onset of crystallisation (X above
     solidOnsetX, default 0.01; E_solid = 0 before), S = S(E_solid) under
     plane stress (E33 from S33 = 0: exact for St. Venant-Kirchhoff, one
@@ -71,7 +71,7 @@ public:
         enum class solidLawType
         {
             hyperelastic,   //!< the card's hyperelastic law
-            solidState      //!< the card's solidState family (seed 000)
+            solidState      //!< the card's solidState family (Doerr et al.)
         };
 
         //- Names of the solid laws (entry solidLaw)

@@ -6,7 +6,7 @@ Writes constant/pressDisplacement: the upper tool's rigid displacement
 (0 0 -(D0 - d(t))) as a table: at rest (d = D0) until tPress, then
 d(t) = dEnd + vEnd (tEnd - t) + a (tEnd - t)^2 down to dEnd at tEnd, the
 press velocity falling linearly to vEnd, the constant velocity of the
-squeeze that follows (0.25 mm in 0.9 s, seed 000).  The tools themselves
+squeeze that follows (0.25 mm in 0.9 s, Doerr et al.).  The tools themselves
 (constant/triSurface/lower.stl, upper.stl at D0) are written by
 scripts/makeMouldSTL hat (Allrun.pre).
 

@@ -20,8 +20,8 @@ Class
 Description
     Coulomb friction: the normal velocity into the tool is removed and the
     tangential velocity relative to the tool reduced by mu |v_n| (the
-    friction impulse bounded by mu times the normal contact impulse, seed
-    2 eq. 19); the node sticks when |v_t| <= mu |v_n|.
+    friction impulse bounded by mu times the normal contact impulse, Dong
+    et al. eq. 19); the node sticks when |v_t| <= mu |v_n|.
 
     Entry of the tool's dictionary:
     \verbatim

@@ -19,7 +19,7 @@ Class
 
 Description
     Perfect stick: a node that touches the tool stays on it and moves with
-    it (seed 2 eqs. 17-18); no entry.
+    it (Dong et al. eqs. 17-18); no entry.
 
 SourceFiles
     perfectStick.C
