@@ -1,4 +1,4 @@
-"""The sheet exchange file of formFlowFoam (src/sheet/README.md), in Python.
+"""The sheet exchange file of formFlowFoam (src/formingSheet/README.md), in Python.
 
 A sheet is the deformed mid-surface of a formed part: points (n, 3), faces
 (lists of point labels, any polygon) and per-face arrays:

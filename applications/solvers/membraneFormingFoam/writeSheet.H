@@ -8,7 +8,7 @@
 Description
     Write the forming result of this time as
     <case>/postProcessing/sheet/<time>/sheet.vtk (formingSheet::casePath),
-    the neutral sheet file that mapFormingToFlow reads (src/sheet/README.md):
+    the neutral sheet file that mapFormingToFlow reads (src/formingSheet/README.md):
     the membrane's mid-surface (the sheet nodes), thickness h, the
     molten-state strain Emolten and, where
     the case models them, the through-thickness temperature profile

@@ -21,7 +21,7 @@ Group
 
 Description
     Map a formed sheet (the result of membraneFormingFoam or of any other
-    forming code, in the sheet exchange format of src/sheet) onto the mesh
+    forming code, in the sheet exchange format of src/formingSheet) onto the mesh
     of a squeeze-flow case, as its initial state.  Run in the flow case:
 
         mapFormingToFlow <formingCase> [-sourceTime <time> | -latestTime]

@@ -34,7 +34,7 @@ Description
                    (optional, N >= 2)
 
     The file is legacy VTK ASCII POLYDATA (versions 4.2 and 5.1 are read,
-    4.2 is written); see src/sheet/README.md for the format.
+    4.2 is written); see src/formingSheet/README.md for the format.
 
 SourceFiles
     formingSheet.C
