@@ -3,18 +3,13 @@
 // stays bounded.  Latent heat: alpha1 rho1 dH dX/dt with the Nakamura rate.
 if (thermal)
 {
-    const volScalarField rhoCp
+    const volScalarField rhoCp(mixture.rhoCp());
+    const surfaceScalarField rhoCpPhi(mixture.rhoCpPhi(alphaPhi1, phi));
+    const surfaceScalarField kappaf
     (
-        "rhoCp",
-        alpha1*rho1*Cp1 + alpha2*rho2*CpAirDim
+        "kappaf",
+        fvc::interpolate(mixture.kappa())
     );
-    const surfaceScalarField rhoCpPhi
-    (
-        "rhoCpPhi",
-        alphaPhi1*fvc::interpolate(rho1*Cp1)
-      + (phi - alphaPhi1)*fvc::interpolate(rho2)*CpAirDim
-    );
-    const surfaceScalarField kappaf("kappaf", fvc::interpolate(kappa));
 
     // The source field is registered for the energy monitor (createFields.H)
     volScalarField::Internal& Q = heatSourcePtr();
@@ -23,6 +18,7 @@ if (thermal)
     if (crystallisation)
     {
         const volScalarField& theta = thetaPtr();
+        const volScalarField& rho1 = mixture.rho1();
         const scalar rDeltaT = 1.0/runTime.deltaTValue();
 
         forAll(Q, celli)
@@ -42,7 +38,7 @@ if (thermal)
 
     if (viscousHeating)
     {
-        Q += (mu*sqr(shearRate))();
+        Q += mixture.viscousDissipation();
     }
 
     fvScalarMatrix TEqn

@@ -2,8 +2,8 @@
 // in U (fvm), only the transpose part of the stress is explicit
 fvVectorMatrix UEqn
 (
-    fvm::ddt(rho, U) + fvm::div(rhoPhi, U)
-  - fvm::Sp(fvc::ddt(rho) + fvc::div(rhoPhi), U)
+    fvm::ddt(mixture.rho(), U) + fvm::div(rhoPhi, U)
+  - fvm::Sp(fvc::ddt(mixture.rho()) + fvc::div(rhoPhi), U)
   - fvm::laplacian(muf, U)
   - fvc::div(muf*(mesh.Sf() & fvc::interpolate(dev2(gradU.T()))))
 );

@@ -73,12 +73,11 @@
         zeroField()
     );
 
-    alpha2 = 1.0 - alpha1;
+    mixture.correctAlpha2();
 
-    rhoPhi = alphaPhi1*(fvc::interpolate(rho1) - fvc::interpolate(rho2))
-      + phi*fvc::interpolate(rho2);
+    rhoPhi = mixture.rhoPhi(alphaPhi1, phi);
 
-    rho = alpha1*rho1 + alpha2*rho2;
+    mixture.correctRho();
 
     Info<< "Phase-1 volume fraction = "
         << alpha1.weightedAverage(mesh.Vsc()).value()

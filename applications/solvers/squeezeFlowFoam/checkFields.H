@@ -109,7 +109,8 @@
                 << " viscosity; raise the air viscosity floor (entry"
                 << " viscosityRatioMin of the air dictionary in "
                 << squeezeFlowProperties.objectPath() << ", now "
-                << airViscosityRatioMin << ") or lower maxCo." << nl;
+                << mixture.air().viscosityRatioMin() << ") or lower maxCo."
+                << nl;
         }
 
         FatalError << exit(FatalError);

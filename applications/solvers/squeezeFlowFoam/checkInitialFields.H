@@ -148,62 +148,7 @@
         }
     }
 
-    const scalarList Tcorners({TcaseMin, TcaseMax});
-    const scalarList pcorners({pcaseMin, pcaseMax});
-
-    for (const scalar Tc : Tcorners)
-    {
-        for (const scalar pc : pcorners)
-        {
-            const scalar rhoc = meltEos.rho(pc, Tc);
-            const scalar psic = meltEos.psi(pc, Tc);
-            if (!std::isfinite(rhoc) || rhoc <= 0)
-            {
-                FatalIOErrorInFunction
-                (
-                    material.subDict("equationOfState")
-                )   << "The card's equationOfState (" << meltEos.type()
-                    << ", " << material.objectPath() << " entry "
-                    << "equationOfState) gives the density " << rhoc
-                    << " kg/m3 at T = " << Tc << " K, p = " << pc
-                    << " Pa (a corner of the case's range of 0/T and 0/p)"
-                    << ": a negative or infinite specific volume; check"
-                    << " the coefficients" << nl << exit(FatalIOError);
-            }
-            if (!std::isfinite(psic) || psic < 0)
-            {
-                FatalIOErrorInFunction
-                (
-                    material.subDict("equationOfState")
-                )   << "The card's equationOfState (" << meltEos.type()
-                    << ", " << material.objectPath() << " entry "
-                    << "equationOfState) gives the compressibility "
-                    << psic << " s2/m2 at T = " << Tc << " K, p = " << pc
-                    << " Pa (a corner of the case's range of 0/T and 0/p)"
-                    << "; check the coefficients" << nl
-                    << exit(FatalIOError);
-            }
-
-            for (const scalar gammaDot : {0.0, 1e4})
-            {
-                const scalar etac = meltViscosity.eta(Tc, gammaDot, pc);
-                if (!std::isfinite(etac) || etac <= 0)
-                {
-                    FatalIOErrorInFunction
-                    (
-                        material.subDict("viscosity")
-                    )   << "The card's viscosity (" << meltViscosity.type()
-                        << ", " << material.objectPath() << " entry "
-                        << "viscosity) gives eta = " << etac << " Pa s at"
-                        << " T = " << Tc << " K, p = " << pc
-                        << " Pa, shear rate " << gammaDot << " 1/s (a"
-                        << " corner of the case's range of 0/T and 0/p);"
-                        << " check the coefficients" << nl
-                        << exit(FatalIOError);
-                }
-            }
-        }
-    }
+    mixture.checkCard(TcaseMin, TcaseMax, pcaseMin, pcaseMax);
 
     // Plausible temperatures (checkTemperatureRange, default on): kelvin
     // (no value below 273.15 K), and a melt that flows at the start (not
@@ -223,43 +168,14 @@
           + squeezeFlowProperties.objectPath() + ")"
         );
 
-        const scalar pRef = pcaseMax;
-        const scalar etaHot = meltViscosity.eta0(TmaxAccept, pRef);
-
         // Initial conditions only: a restart continues a melt that may have
         // cooled below the no-flow temperature during the run
         const bool restart =
             isFile(runTime.timePath()/"uniform"/"squeezeFlowState");
 
-        forAll(T, celli)
+        if (!restart)
         {
-            if (restart)
-            {
-                break;
-            }
-
-            const scalar etaCell = meltViscosity.eta0(T[celli], p[celli]);
-            if
-            (
-                alpha1[celli] > 0.5
-             && etaCell >= etaSolid
-             && etaCell > etaHot*(1 + 1e-9)
-            )
-            {
-                FieldIOErrorInFunction(T)
-                    << "Field T (file " << T.objectPath() << "): cell "
-                    << celli << " at " << mesh.C()[celli] << " (alpha.melt "
-                    << alpha1[celli] << ") has T = " << T[celli] << " K,"
-                    << " below the card's no-flow temperature: its"
-                    << " viscosity (" << meltViscosity.type() << ", "
-                    << material.objectPath() << ") gives eta0 = "
-                    << etaCell << " Pa s, not below etaSolid " << etaSolid
-                    << " Pa s; the melt is frozen at the start.  Kelvin"
-                    << " expected; Celsius?  (The check is switched off"
-                    << " by checkTemperatureRange false; in "
-                    << squeezeFlowProperties.objectPath() << ")" << nl
-                    << exit(FatalIOError);
-            }
+            mixture.checkMeltFlows(TmaxAccept, pcaseMax);
         }
     }
 }

@@ -41,41 +41,15 @@
     const dimensionedScalar rDeltaT(1.0/runTime.deltaT());
     const volScalarField divPhi(fvc::div(phi));
 
-    tmp<fvScalarMatrix> pEqnComp1;
-    if (!meltIncompressible)
-    {
-        pEqnComp1 =
-            (
-                (alpha1/rho1)
-               *(
-                    (rho1 - rho1.oldTime())*rDeltaT
-                  + fvc::div(phi, rho1, "div(phi,rho)") - divPhi*rho1
-                )
-            )
-          + (alpha1*psi1/rho1)*correction(fvm::ddt(p));
-    }
-
-    // The air is compressible up to a melt fraction airCompressibilityAlpha:
-    // air trapped in a cell behind the front shrinks with the melt pressure
-    // (alphaEqn.H conserves the melt).  The air of a nearly full melt cell
-    // (alpha2 < 1 - airCompressibilityAlpha, round-off included) is left
-    // out: made compressible, it grew to 1.3 % of air in the vent cells of
-    // stefanFilm, where the melt leaves.
-    const volScalarField alpha2c
+    // The phase compressibilities (meltAirMixture): the melt's from its
+    // equation of state (none for an incompressible melt), the air's
+    const tmp<fvScalarMatrix> pEqnComp1
     (
-        max(alpha2, scalar(0))*pos0(airCompressibilityAlpha - alpha1)
+        mixture.meltCompressibility(phi, divPhi, rDeltaT)
     );
-
-    tmp<fvScalarMatrix> pEqnComp2
+    const tmp<fvScalarMatrix> pEqnComp2
     (
-        (
-            (alpha2c/rho2)
-           *(
-                (rho2 - rho2.oldTime())*rDeltaT
-              + fvc::div(phi, rho2, "div(phi,rho)") - divPhi*rho2
-            )
-        )
-      + (alpha2c*psi2/rho2)*correction(fvm::ddt(p))
+        mixture.airCompressibility(phi, divPhi, rDeltaT)
     );
 
     while (pimple.correctNonOrthogonal())
@@ -142,13 +116,13 @@
         if (celli >= 0)
         {
             Info<< "    max |U| at " << mesh.C()[celli] << ": alpha "
-                << alpha1[celli] << ", mu " << mu[celli] << ", A "
-                << UEqn.A()()[celli] << ", U " << U[celli] << endl;
+                << alpha1[celli] << ", mu " << mixture.mu()[celli]
+                << ", A " << UEqn.A()()[celli] << ", U " << U[celli] << endl;
         }
     }
 
     // Flux relative to the moving mesh for the transport equations
     fvc::makeRelative(phi, U);
 
-    #include "updateThermo.H"
+    mixture.correctThermo();
 }

@@ -60,6 +60,7 @@ Description
 #include "crystallisationModel.H"
 #include "thermalProperties.H"
 #include "fibreOrientationModel.H"
+#include "meltAirMixture.H"
 #include "coefficients.H"
 #include "materialTransport.H"
 #include "pressureIncrementMatrix.H"
@@ -176,7 +177,7 @@ int main(int argc, char *argv[])
             }
         }
 
-        thePress.updateForce(p, mu, U);
+        thePress.updateForce(p, mixture.mu(), U);
         if (!quiet)
         {
             Info<< "Press: force = " << thePress.force() << " N" << endl;

@@ -524,6 +524,24 @@ void Foam::press::revert()
 }
 
 
+void Foam::press::checkVents(const volScalarField& p) const
+{
+    for (const label patchi : ventPatches_)
+    {
+        if (!p.boundaryField()[patchi].fixesValue())
+        {
+            FatalIOErrorInFunction(*this)
+                << "Entry vents: patch " << mesh_.boundary()[patchi].name()
+                << " has a p condition of type "
+                << p.boundaryField()[patchi].type()
+                << " that does not fix the pressure; a vent needs a pressure"
+                << " outlet (fixedValue, totalPressure) for the air to leave"
+                << nl << exit(FatalIOError);
+        }
+    }
+}
+
+
 Foam::scalar Foam::press::updateForce
 (
     const volScalarField& p,

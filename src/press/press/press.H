@@ -293,6 +293,10 @@ public:
         //  solver puts the mesh points back itself)
         void revert();
 
+        //- Stop unless the pressure p holds the ambient pressure at every
+        //  vent (a fixed-value type): a closed cavity cannot be filled
+        void checkVents(const volScalarField& p) const;
+
         //- Compute the press force [N] on the upper tool from the absolute
         //  pressure p [Pa], the dynamic viscosity mu [Pa s] and U [m/s]:
         //  the gap-direction component of the integral of
