@@ -62,6 +62,33 @@ const Foam::IOdictionary& Foam::meltAirMixture::announce
 }
 
 
+inline void Foam::meltAirMixture::pointThermo
+(
+    const scalar p,
+    const scalar T,
+    const scalar alpha1,
+    scalar& rho1,
+    scalar& psi1,
+    scalar& rho2,
+    scalar& psi2,
+    scalar& Cp1,
+    scalar& kappa
+) const
+{
+    rho1 = meltEos_.rho(p, T);
+    psi1 = meltEos_.psi(p, T);
+    rho2 = air_.rho(p, T, pMin_);
+    psi2 = air_.psi(T);
+
+    if (thermal_)
+    {
+        const scalar a1 = min(max(alpha1, scalar(0)), scalar(1));
+        Cp1 = meltThermalPtr_->Cp(T);
+        kappa = a1*meltThermalPtr_->kappa(T) + (1 - a1)*air_.kappa();
+    }
+}
+
+
 inline Foam::scalar Foam::meltAirMixture::mixtureMu
 (
     const scalar alpha1,
@@ -190,26 +217,15 @@ void Foam::meltAirMixture::correctThermo()
 
     alpha2_ = 1.0 - alpha1_;
 
-    const scalar kappaAir = air_.kappa();
-
     // Cell values
     forAll(p_, celli)
     {
-        const scalar pc = p_[celli];
-        const scalar Tc = T_[celli];
-
-        rho1_[celli] = meltEos_.rho(pc, Tc);
-        psi1_[celli] = meltEos_.psi(pc, Tc);
-        rho2_[celli] = air_.rho(pc, Tc, pMin_);
-        psi2_[celli] = air_.psi(Tc);
-
-        if (thermal_)
-        {
-            const scalar a1 = min(max(alpha1_[celli], scalar(0)), scalar(1));
-            Cp1_[celli] = meltThermalPtr_->Cp(Tc);
-            kappa_[celli] =
-                a1*meltThermalPtr_->kappa(Tc) + (1 - a1)*kappaAir;
-        }
+        pointThermo
+        (
+            p_[celli], T_[celli], alpha1_[celli],
+            rho1_[celli], psi1_[celli], rho2_[celli], psi2_[celli],
+            Cp1_[celli], kappa_[celli]
+        );
     }
 
     // Boundary values
@@ -228,21 +244,12 @@ void Foam::meltAirMixture::correctThermo()
 
         forAll(pp, facei)
         {
-            const scalar pf = pp[facei];
-            const scalar Tf = Tp[facei];
-
-            rho1p[facei] = meltEos_.rho(pf, Tf);
-            psi1p[facei] = meltEos_.psi(pf, Tf);
-            rho2p[facei] = air_.rho(pf, Tf, pMin_);
-            psi2p[facei] = air_.psi(Tf);
-
-            if (thermal_)
-            {
-                const scalar a1 = min(max(ap[facei], scalar(0)), scalar(1));
-                Cp1p[facei] = meltThermalPtr_->Cp(Tf);
-                kappap[facei] =
-                    a1*meltThermalPtr_->kappa(Tf) + (1 - a1)*kappaAir;
-            }
+            pointThermo
+            (
+                pp[facei], Tp[facei], ap[facei],
+                rho1p[facei], psi1p[facei], rho2p[facei], psi2p[facei],
+                Cp1p[facei], kappap[facei]
+            );
         }
     }
 

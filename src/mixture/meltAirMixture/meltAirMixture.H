@@ -141,6 +141,22 @@ class meltAirMixture
             const IOobject::writeOption wr
         ) const;
 
+        //- Melt and air densities and compressibilities, and with thermal
+        //  on the melt heat capacity and mixture conductivity, at one
+        //  point (a cell or a boundary face)
+        inline void pointThermo
+        (
+            const scalar p,
+            const scalar T,
+            const scalar alpha1,
+            scalar& rho1,
+            scalar& psi1,
+            scalar& rho2,
+            scalar& psi2,
+            scalar& Cp1,
+            scalar& kappa
+        ) const;
+
         //- The melt viscosity blended with the crystallinity and the
         //  effective air viscosity mixed by the clipped melt fraction
         inline scalar mixtureMu
