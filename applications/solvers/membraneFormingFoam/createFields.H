@@ -64,15 +64,6 @@ areaVectorField direction1(fieldIO("direction1", NO_READ), aMesh, zeroVector);
 areaScalarField contact(fieldIO("contact", NO_READ), aMesh, zero);
 areaScalarField contactTime(fieldIO("contactTime", NO_READ), aMesh, never);
 
-// The sheet model, for the checks of the solver
-const membraneSheet::sheetModelType sheetModel =
-    membraneSheet::sheetModelNames.getOrDefault
-    (
-        "sheetModel",
-        membraneProperties,
-        membraneSheet::sheetModelType::hyperelastic
-    );
-
 // Restart (issue 7): a time written by this solver holds the state of
 // the sheet in uniform/membraneState (written last, by a rename, so that
 // its presence means a complete write).  The sheet is then built on the
@@ -161,10 +152,11 @@ autoPtr<sheetFibres> fibresPtr = sheetFibres::New
     membraneProperties, mesh, aMesh, material, sheet, restartState
 );
 
-if (sheetModel == membraneSheet::sheetModelType::blend && !heat.crystallises())
+if (sheet.law().needsCrystallinity() && !heat.crystallises())
 {
     FatalIOErrorInFunction(membraneProperties)
-        << "sheetModel blend needs the crystallinity X of the sheet: "
+        << "sheetModel " << sheet.law().type()
+        << " needs the crystallinity X of the sheet: "
         << "give a heat sub-dictionary with crystallisation true"
         << exit(FatalIOError);
 }

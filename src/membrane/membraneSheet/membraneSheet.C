@@ -29,14 +29,6 @@ namespace Foam
     defineTypeNameAndDebug(membraneSheet, 0);
 }
 
-const Foam::Enum<Foam::membraneSheet::sheetModelType>
-Foam::membraneSheet::sheetModelNames
-({
-    { sheetModelType::hyperelastic, "hyperelastic" },
-    { sheetModelType::viscous, "viscous" },
-    { sheetModelType::blend, "blend" },
-});
-
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 

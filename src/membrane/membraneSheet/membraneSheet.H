@@ -144,7 +144,6 @@ SourceFiles
 #include "thicknessModel.H"
 #include "sheetLoads.H"
 #include "toolContact.H"
-#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -161,26 +160,6 @@ class membraneSheet
 :
     public regIOobject
 {
-public:
-
-    // Public Data Types
-
-        //- Constitutive model of the sheet, for the solver's checks (the
-        //  laws themselves are the membraneLaw family)
-        enum class sheetModelType
-        {
-            hyperelastic,   //!< hyperelastic law of the card
-            viscous,        //!< generalised Newtonian melt of the card
-            blend           //!< X sigma_hyperelastic + (1 - X) sigma_melt
-        };
-
-        //- Names of the sheet models
-        static const Enum<sheetModelType> sheetModelNames;
-
-
-
-private:
-
     // Private Data
 
         //- The volume mesh of the sheet (one cell thick)

@@ -132,6 +132,12 @@ public:
 
     // Member Functions
 
+        //- The blend weights its parts by X
+        virtual bool needsCrystallinity() const
+        {
+            return true;
+        }
+
         virtual void stress
         (
             const symmTensor2D& C,

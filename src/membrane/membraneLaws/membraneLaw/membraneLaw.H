@@ -299,6 +299,13 @@ public:
                 return faceFrozen_;
             }
 
+            //- Does the stress depend on the crystallinity X (which the
+            //  sheet then needs from its heat model)?
+            virtual bool needsCrystallinity() const
+            {
+                return false;
+            }
+
             //- Does a face pass the onset of crystallisation at the
             //  crystallinities X?  (the sheet then gives the current
             //  deformation gradients to setCrystallinity)
