@@ -15,7 +15,6 @@ SCRIPT = REPO / "scripts" / "makeMouldSTL"
 GROUPS = ("membraneFormingFoam", "squeezeFlowFoam", "processChains",
           "materialCurves")
 
-sys.path.insert(0, str(REPO / "python"))
 from formflow import hatGeometry, mouldGeometry as mg  # noqa: E402
 
 
