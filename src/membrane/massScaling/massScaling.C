@@ -49,11 +49,11 @@ Foam::tmp<Foam::scalarField> Foam::massScaling::densities
 ) const
 {
     auto trho = tmp<scalarField>::New(L.size(), rho);
+    scalarField& rhoT = trho.ref();
     if (!active())
     {
         return trho;
     }
-    scalarField& rhoT = trho.ref();
 
     scalar m0 = 0;
     scalar added = 0;

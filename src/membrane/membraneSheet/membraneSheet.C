@@ -55,18 +55,21 @@ inline void principalStretches
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::membraneSheet::findOppositePoints()
+Foam::labelList Foam::membraneSheet::oppositePoints
+(
+    const polyMesh& mesh,
+    const labelList& meshPoints
+)
 {
-    const labelList& meshPoints = aMesh_.patch().meshPoints();
-    const labelListList& pointPoints = mesh_.pointPoints();
+    const labelListList& pointPoints = mesh.pointPoints();
 
-    boolList onSheet(mesh_.nPoints(), false);
+    boolList onSheet(mesh.nPoints(), false);
     for (const label pointi : meshPoints)
     {
         onSheet[pointi] = true;
     }
 
-    oppositePoint_.setSize(meshPoints.size(), -1);
+    labelList opposite(meshPoints.size(), -1);
 
     forAll(meshPoints, i)
     {
@@ -75,7 +78,7 @@ void Foam::membraneSheet::findOppositePoints()
         {
             if (!onSheet[pointj])
             {
-                oppositePoint_[i] = pointj;
+                opposite[i] = pointj;
                 ++nOpposite;
             }
         }
@@ -89,6 +92,8 @@ void Foam::membraneSheet::findOppositePoints()
                 << exit(FatalError);
         }
     }
+
+    return opposite;
 }
 
 
@@ -287,26 +292,28 @@ void Foam::membraneSheet::makeTriangles(const scalarField& h0)
 
 void Foam::membraneSheet::makeMasses()
 {
-    // The triangles at rest: smallest height, law point and mass
-    List<membraneLaw::facePoint> f(triPoints_.size());
-    scalarField L(triPoints_.size());
-    scalarField mt(triPoints_.size());
-    forAll(triPoints_, t)
+    const massScaling scaling(dict_);
+    triRho_.setSize(triPoints_.size(), rho_);
+    if (scaling.active())
     {
-        const FixedList<label, 3>& tp = triPoints_[t];
-        const point& x1 = X0_[tp[0]];
-        const point& x2 = X0_[tp[1]];
-        const point& x3 = X0_[tp[2]];
-        const scalar Lmax =
-            max(mag(x2 - x1), max(mag(x3 - x2), mag(x1 - x3)));
-        L[t] = 2*triA0_[t]/Lmax;
-        f[t] = lawPoint(triFace_[t]);
-        mt[t] = rho_*triWeight_[t]*triA0_[t]*triH0_[t];
+        // The triangles at rest: smallest height, law point and mass
+        List<membraneLaw::facePoint> f(triPoints_.size());
+        scalarField L(triPoints_.size());
+        scalarField mt(triPoints_.size());
+        forAll(triPoints_, t)
+        {
+            const FixedList<label, 3>& tp = triPoints_[t];
+            const point& x1 = X0_[tp[0]];
+            const point& x2 = X0_[tp[1]];
+            const point& x3 = X0_[tp[2]];
+            const scalar Lmax =
+                max(mag(x2 - x1), max(mag(x3 - x2), mag(x1 - x3)));
+            L[t] = 2*triA0_[t]/Lmax;
+            f[t] = lawPoint(triFace_[t]);
+            mt[t] = rho_*triWeight_[t]*triA0_[t]*triH0_[t];
+        }
+        triRho_ = scaling.densities(*law_, f, L, mt, rho_, alpha_, damping_);
     }
-    triRho_ = massScaling(dict_).densities
-    (
-        *law_, f, L, mt, rho_, alpha_, damping_
-    );
 
     m_.setSize(X0_.size(), 0);
     mPhys_.setSize(X0_.size(), 0);
@@ -613,7 +620,7 @@ Foam::membraneSheet::membraneSheet
         }
     }
 
-    findOppositePoints();
+    oppositePoint_ = oppositePoints(mesh_, aMesh_.patch().meshPoints());
     findClamped();
 
     if (dict.found("planeStrainDirection"))

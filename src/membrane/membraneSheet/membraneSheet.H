@@ -321,9 +321,6 @@ class membraneSheet
 
     // Private Member Functions
 
-        //- Find the mesh point across the sheet of every node
-        void findOppositePoints();
-
         //- Mark the clamped nodes (patches and point zones)
         void findClamped();
 
@@ -408,6 +405,15 @@ public:
 
 
     // Member Functions
+
+        //- The mesh point across the sheet of every node (the mesh points
+        //  meshPoints of the faMesh patch) of a one-cell-thick volume mesh
+        static labelList oppositePoints
+        (
+            const polyMesh& mesh,
+            const labelList& meshPoints
+        );
+
 
         // Access
 

@@ -17,6 +17,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "refinedSheetMesh.H"
+#include "membraneSheet.H"
 #include "areaFields.H"
 #include "IOobjectList.H"
 #include "OFstream.H"
@@ -237,23 +238,7 @@ void Foam::refinedSheetMesh::write()
     {
         onSheet[pointi] = true;
     }
-    labelList opposite(nNodes, -1);
-    forAll(meshPoints, i)
-    {
-        for (const label pointj : mesh.pointPoints()[meshPoints[i]])
-        {
-            if (!onSheet[pointj])
-            {
-                opposite[i] = pointj;
-            }
-        }
-        if (opposite[i] < 0)
-        {
-            FatalErrorInFunction
-                << "The volume mesh of the sheet must be one cell thick"
-                << exit(FatalError);
-        }
-    }
+    const labelList opposite(membraneSheet::oppositePoints(mesh, meshPoints));
 
     const pointField refPoints
     (
