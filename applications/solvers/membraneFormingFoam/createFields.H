@@ -132,6 +132,9 @@ membraneSheet sheet
     restartStatePtr.valid() ? &restartStatePtr() : nullptr
 );
 
+// Time integration of the sheet (entry integration, default explicit)
+sheetIntegration integration(membraneProperties);
+
 // Molten-state Green-Lagrange strain (membraneSheet::faceMoltenStrain)
 const dimensionedSymmTensor zeroStrain("zero", dimless, Zero);
 areaSymmTensorField Emolten(fieldIO("Emolten", NO_READ), aMesh, zeroStrain);

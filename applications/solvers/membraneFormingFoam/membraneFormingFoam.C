@@ -20,13 +20,14 @@ Group
     formFlowFoam solvers
 
 Description
-    Explicit dynamic finite-area membrane solver for thermoforming: a
+    Dynamic finite-area membrane solver for thermoforming: a
     hyperelastic sheet (constant/materialProperties, family hyperelastic)
     clamped at its edge, loaded by a differential pressure vs time and
     gravity, formed onto rigid tools (constant/triSurface) with perfect
     stick, Coulomb or frictionless contact.  Central-difference
     integration with a lumped mass and the stable step recomputed every
-    step (see Foam::membraneSheet).  Case dictionary
+    step (see Foam::membraneSheet), or implicit (Newmark, Newton-Raphson)
+    or quasi-static (entry integration, see Foam::sheetIntegration).  Case dictionary
     constant/membraneProperties; monitoring by the functionObject
     membraneMonitor (libformFlowFunctionObjects) of system/controlDict,
     postProcessing/membrane/<startTime>/membrane.dat.
@@ -49,6 +50,7 @@ Description
 #include "viscosityLaw.H"
 #include "coefficients.H"
 #include "membraneSheet.H"
+#include "sheetIntegration.H"
 #include "membraneInputCheck.H"
 #include "sheetHeat.H"
 #include "sheetHeatFields.H"
@@ -116,7 +118,11 @@ int main(int argc, char *argv[])
         #include "refinementCheck.H"
 
         const scalar t = runTime.value();
-        scalar dt = sheet.stableDeltaT();
+
+        // The scheme of this time (entry integration) proposes the step:
+        // the stable one (explicit) or the adaptive one (implicit)
+        sheetIntegrator& integrator = integration.at(t);
+        scalar dt = integrator.deltaT(sheet);
         if (t + dt > tEnd)
         {
             dt = max(tEnd - t, SMALL*dt);
@@ -124,9 +130,26 @@ int main(int argc, char *argv[])
         runTime.setDeltaT(dt);
         dt = runTime.deltaTValue();
 
-        ++runTime;
+        // An implicit step that does not converge is cut and retried from
+        // the state at t
+        while (!integrator.advance(sheet, t, dt))
+        {
+            dt = integrator.cutDeltaT(dt);
+            if (dt < 0)
+            {
+                FatalIOErrorInFunction(membraneProperties)
+                    << "Entry " << integrator.minDeltaTEntry() << " of "
+                    << membraneProperties.objectPath() << ": the "
+                    << integrator.type() << " step from time "
+                    << runTime.timeName() << " s did not converge down to "
+                    << "the smallest step; " << lastGood().c_str()
+                    << exit(FatalIOError);
+            }
+            runTime.setDeltaT(dt, false);
+            dt = runTime.deltaTValue();
+        }
 
-        sheet.evolve(t, dt);
+        ++runTime;
         ++nSteps;
 
         if (!std::isfinite(sheet.kineticEnergy()))

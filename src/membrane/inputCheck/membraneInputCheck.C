@@ -300,7 +300,9 @@ void Foam::membraneInputCheck::checkKeywords
         "sheetModel", "thickness", "solidLaw", "solidOnsetX",
         "clampedPatches", "clampedPointZones", "contactOffset", "damping",
         "deltaTFactor", "maxDeltaT", "gravity", "massScaling", "minStretch",
-        "wrinkling", "wrinklingResidual", "planeStrainDirection", "tools"
+        "wrinkling", "wrinklingResidual", "planeStrainDirection", "tools",
+        // Its time integration (sheetIntegration)
+        "integration", "implicitCoeffs", "quasiStaticCoeffs"
     });
     // The Function1s of the sheet (pressure table (...); or a type with
     // its pressureCoeffs)

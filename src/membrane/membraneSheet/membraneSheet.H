@@ -125,6 +125,8 @@ Description
 
 SourceFiles
     membraneSheet.C
+    membraneSheetImplicit.C
+    membraneSheetTemplates.C
     membraneSheetIO.C
     membraneSheetCheck.C
 
@@ -144,6 +146,7 @@ SourceFiles
 #include "thicknessModel.H"
 #include "sheetLoads.H"
 #include "toolContact.H"
+#include "scalarMatrices.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -339,6 +342,16 @@ class membraneSheet
         //- Internal and external forces, internal energy and enclosed
         //  volume at the current positions and time t
         void calcForces(const scalar t);
+
+        //- Internal minus pressure force [N] of triangle ti at the node
+        //  positions x and velocities v of its three nodes
+        void triangleForce
+        (
+            const label ti,
+            const FixedList<vector, 3>& x,
+            const FixedList<vector, 3>& v,
+            FixedList<vector, 3>& f
+        ) const;
 
         //- Is node i stuck to a tool?
         bool stuck(const label i) const
@@ -607,8 +620,116 @@ public:
             //- Stable time step alpha min(L_e/c_e) [s]
             scalar stableDeltaT() const;
 
-            //- Advance the sheet from t to t + dt
+            //- Advance the sheet from t to t + dt (explicit central
+            //  difference)
             void evolve(const scalar t, const scalar dt);
+
+
+        // Implicit integration (the sheetIntegrator family): the sheet as
+        // a nonlinear system in its node positions
+
+            //- Lumped masses [kg] (the inertia, mass scaled)
+            const scalarField& masses() const
+            {
+                return m_;
+            }
+
+            //- Mass-proportional damping c [1/s]
+            scalar damping() const
+            {
+                return damping_;
+            }
+
+            //- Clamped nodes
+            const boolList& clamped() const
+            {
+                return clamped_;
+            }
+
+            //- The loads
+            const sheetLoads& loads() const
+            {
+                return loads_;
+            }
+
+            //- Plane strain and its unit direction
+            bool planeStrain() const
+            {
+                return planeStrain_;
+            }
+            const vector& planeStrainDirection() const
+            {
+                return planeStrainDir_;
+            }
+
+            //- Is node i stuck to a tool?
+            bool nodeStuck(const label i) const
+            {
+                return stuck(i);
+            }
+
+            //- Current velocities [m/s] (explicit: the half-step ones)
+            const vectorField& velocities() const
+            {
+                return v_;
+            }
+
+            //- Internal and external forces at the current state [N]
+            const vectorField& internalForces() const
+            {
+                return fInt_;
+            }
+            const vectorField& externalForces() const
+            {
+                return fExt_;
+            }
+
+            //- Position at time t of a node whose motion is prescribed
+            //  in an implicit step (clamped: fixed or the clamped
+            //  stretch; stuck: where it is, its tool moves it after the
+            //  step)
+            point prescribedPosition(const label i, const scalar t) const;
+
+            //- Set trial positions and velocities and compute the forces,
+            //  stresses and energy at them and at time t
+            void setTrialState
+            (
+                const pointField& x,
+                const vectorField& v,
+                const scalar t
+            );
+
+            //- The tangent of every triangle at the current trial state:
+            //  d(f_int - f_pressure)/dx of its 9 nodal coordinates with
+            //  the velocities v(x) of the scheme, dv/dx = dvdx [1/s].
+            //  Element-level central differences of the element force:
+            //  the rate dependence of the viscous law (dS/dEdot, which
+            //  the laws' tangent() does not give), the wrinkling
+            //  relaxation, the geometric term and the follower pressure
+            //  are all in it.  Kt(ti, Ke) is called with the 9x9 block
+            //  (rows and columns node-major, x y z)
+            template<class BlockFunction>
+            void triangleTangents(const scalar dvdx, BlockFunction Kt) const;
+
+            //- Local point labels of the triangles
+            const List<FixedList<label, 3>>& triangles() const
+            {
+                return triPoints_;
+            }
+
+            //- End an implicit step from t to t + dt: the tools and the
+            //  plane strain on the converged positions, the forces there,
+            //  the energies (external work, damping and viscous
+            //  dissipation, kinetic energy of v) and the counters
+            void finishImplicitStep
+            (
+                const scalar t,
+                const scalar dt,
+                const pointField& xOld,
+                const vectorField& vOld,
+                const vectorField& fIntOld,
+                const vectorField& fExtOld
+            );
 
 
         // Output
@@ -651,6 +772,12 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "membraneSheetTemplates.C"
+#endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

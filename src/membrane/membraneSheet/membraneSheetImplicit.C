@@ -1,0 +1,166 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "membraneSheet.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::membraneSheet::triangleForce
+(
+    const label ti,
+    const FixedList<vector, 3>& x,
+    const FixedList<vector, 3>& v,
+    FixedList<vector, 3>& f
+) const
+{
+    // The element part of calcForces, at given node states
+    const FixedList<vector2D, 3>& G = triGrad_[ti];
+
+    const vector g1 = x[0]*G[0].x() + x[1]*G[1].x() + x[2]*G[2].x();
+    const vector g2 = x[0]*G[0].y() + x[1]*G[1].y() + x[2]*G[2].y();
+    const symmTensor2D C(g1 & g1, g1 & g2, g2 & g2);
+
+    const vector gd1 = v[0]*G[0].x() + v[1]*G[1].x() + v[2]*G[2].x();
+    const vector gd2 = v[0]*G[0].y() + v[1]*G[1].y() + v[2]*G[2].y();
+    const symmTensor2D Edot
+    (
+        g1 & gd1,
+        0.5*((g1 & gd2) + (gd1 & g2)),
+        g2 & gd2
+    );
+
+    const scalar w = triWeight_[ti];
+    const scalar V0 = w*triA0_[ti]*triH0_[ti];
+
+    membraneLaw::response r;
+    law_->stress(C, Edot, lawPoint(triFace_[ti]), V0, r);
+    const symmTensor2D& S = r.S;
+
+    const vector P1 = g1*S.xx() + g2*S.xy();
+    const vector P2 = g1*S.xy() + g2*S.yy();
+
+    // The follower pressure p A_vec/3 on each node
+    const vector A3 =
+        (loads_.pressure()*w/6)*((x[1] - x[0]) ^ (x[2] - x[0]));
+
+    forAll(f, a)
+    {
+        f[a] = V0*(P1*G[a].x() + P2*G[a].y()) - A3;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::point Foam::membraneSheet::prescribedPosition
+(
+    const label i,
+    const scalar t
+) const
+{
+    if (clamped_[i] && loads_.clampedStretch())
+    {
+        return loads_.clampedPosition(X0_[i], t);
+    }
+    return x_[i];
+}
+
+
+void Foam::membraneSheet::setTrialState
+(
+    const pointField& x,
+    const vectorField& v,
+    const scalar t
+)
+{
+    x_ = x;
+    v_ = v;
+    calcForces(t);
+}
+
+
+void Foam::membraneSheet::finishImplicitStep
+(
+    const scalar t,
+    const scalar dt,
+    const pointField& xOld,
+    const vectorField& vOld,
+    const vectorField& fIntOld,
+    const vectorField& fExtOld
+)
+{
+    const scalar c = damping_;
+
+    // Damping dissipation on the mid-step velocity (exact for the
+    // trapezoidal rule of average acceleration), before the tools
+    if (c > 0)
+    {
+        forAll(x_, i)
+        {
+            if (!clamped_[i] && !stuck(i))
+            {
+                dissipatedEnergy_ +=
+                    c*m_[i]*magSqr(0.5*(vOld[i] + v_[i]))*dt;
+            }
+        }
+    }
+    dissipationPending_ = 0;
+
+    // The tools (kinematic contact, as the explicit step) on the converged
+    // positions; the velocity step of the position update is dt
+    applyPlaneStrain();
+    applyTools(t + dt, dt, dt, xOld);
+    applyPlaneStrain();
+
+    calcForces(t + dt);
+    dissipatedEnergy_ += viscousPower_*dt;
+
+    // External work, trapezoidal rule on the displacements (as evolve)
+    forAll(x_, i)
+    {
+        const vector dx = x_[i] - xOld[i];
+        if (clamped_[i])
+        {
+            externalWork_ +=
+                0.5*((fIntOld[i] - fExtOld[i] + fInt_[i] - fExt_[i]) & dx);
+        }
+        else if (stuck(i))
+        {
+            externalWork_ += 0.5*((fExtOld[i] + fExt_[i]) & dx);
+            contact_->addWork
+            (
+                0.5*((fIntOld[i] - fExtOld[i] + fInt_[i] - fExt_[i]) & dx)
+            );
+        }
+        else
+        {
+            externalWork_ += 0.5*((fExtOld[i] + fExt_[i]) & dx);
+        }
+    }
+
+    kineticEnergy_ = 0;
+    forAll(x_, i)
+    {
+        kineticEnergy_ += 0.5*m_[i]*magSqr(v_[i]);
+    }
+
+    dtOld_ = dt;
+    ++nSteps_;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,557 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "newmark.H"
+#include "membraneSheet.H"
+#include "coefficients.H"
+#include "cpuTime.H"
+#include "addToRunTimeSelectionTable.H"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+#include <Eigen/IterativeLinearSolvers>
+#include <cmath>
+#include <vector>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace sheetIntegrators
+{
+    defineTypeNameAndDebug(newmark, 0);
+    addToRunTimeSelectionTable(sheetIntegrator, newmark, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+typedef Eigen::SparseMatrix<double> spMat;
+typedef Eigen::VectorXd eVec;
+
+//- Solve K du = b with the named solver; false on failure
+bool linearSolve
+(
+    const Foam::word& solver,
+    const spMat& K,
+    const eVec& b,
+    eVec& du,
+    Foam::word& used
+)
+{
+    Foam::word s(solver);
+    if (s == "direct")
+    {
+        const spMat A(K - spMat(K.transpose()));
+        const double asym = A.norm();
+        s = (asym <= 1e-10*K.norm() ? "LDLT" : "LU");
+    }
+    used = s;
+
+    if (s == "LDLT")
+    {
+        Eigen::SimplicialLDLT<spMat> ldlt(K);
+        if (ldlt.info() != Eigen::Success) return false;
+        du = ldlt.solve(b);
+    }
+    else if (s == "LU")
+    {
+        Eigen::SparseLU<spMat> lu;
+        lu.analyzePattern(K);
+        lu.factorize(K);
+        if (lu.info() != Eigen::Success) return false;
+        du = lu.solve(b);
+    }
+    else if (s == "BiCGSTAB")
+    {
+        Eigen::BiCGSTAB<spMat, Eigen::IncompleteLUT<double>> it;
+        it.setTolerance(1e-12);
+        it.compute(K);
+        if (it.info() != Eigen::Success) return false;
+        du = it.solve(b);
+        if (it.info() != Eigen::Success) return false;
+    }
+    else
+    {
+        Eigen::ConjugateGradient<spMat, Eigen::Lower|Eigen::Upper> it;
+        it.setTolerance(1e-12);
+        it.compute(K);
+        du = it.solve(b);
+        if (it.info() != Eigen::Success) return false;
+    }
+
+    return du.allFinite();
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sheetIntegrators::newmark::newmark
+(
+    const dictionary& dict,
+    const word& coeffsName,
+    const bool inertia
+)
+:
+    sheetIntegrator(dict),
+    coeffsName_(coeffsName),
+    inertia_(inertia),
+    coeffs_(dict.subOrEmptyDict(coeffsName)),
+    beta_(0.25),
+    gamma_(0.5),
+    tolerance_(1e-8),
+    maxIterations_(15),
+    growIterations_(4),
+    growFactor_(1.5),
+    cutFactor_(0.5),
+    minDeltaT_(1e-8),
+    maxDeltaT_(0.1),
+    linearSolver_("direct"),
+    deltaT_(1e-3),
+    nSteps_(0),
+    nIterations_(0)
+{
+    Info<< "    " << coeffsName_ << endl;
+    if (inertia_)
+    {
+        beta_ = formFlow::readBoundedCoeff(coeffs_, "beta", 1e-3, 0.5, 0.25);
+        gamma_ = formFlow::readBoundedCoeff(coeffs_, "gamma", 0.5, 1, 0.5);
+    }
+    tolerance_ = formFlow::readPositiveCoeff(coeffs_, "tolerance", 1e-8);
+    maxIterations_ = formFlow::readCount(coeffs_, "maxIterations", 15, 1);
+    growIterations_ = formFlow::readCount(coeffs_, "growIterations", 4, 0);
+    growFactor_ = formFlow::readBoundedCoeff(coeffs_, "growFactor", 1, 10, 1.5);
+    cutFactor_ =
+        formFlow::readBoundedCoeff(coeffs_, "cutFactor", 1e-3, 0.99, 0.5);
+    deltaT_ = formFlow::readPositiveCoeff(coeffs_, "deltaT", 1e-3);
+    minDeltaT_ = formFlow::readPositiveCoeff(coeffs_, "minDeltaT", 1e-8);
+    maxDeltaT_ = formFlow::readPositiveCoeff(coeffs_, "maxDeltaT", 0.1);
+    linearSolver_ = coeffs_.getOrDefault<word>("linearSolver", "direct");
+
+    const wordList solvers({"direct", "LDLT", "LU", "BiCGSTAB", "CG"});
+    if (!solvers.found(linearSolver_))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entry linearSolver " << linearSolver_ << " of "
+            << coeffs_.name() << ": unknown, valid are " << solvers
+            << exit(FatalIOError);
+    }
+    Info<< "        linearSolver " << linearSolver_ << endl;
+
+    if (minDeltaT_ > deltaT_ || deltaT_ > maxDeltaT_)
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entries of " << coeffs_.name() << ": minDeltaT "
+            << minDeltaT_ << " <= deltaT " << deltaT_ << " <= maxDeltaT "
+            << maxDeltaT_ << " expected" << exit(FatalIOError);
+    }
+}
+
+
+Foam::sheetIntegrators::newmark::newmark(const dictionary& dict)
+:
+    newmark(dict, "implicitCoeffs", true)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::sheetIntegrators::newmark::deltaT
+(
+    const membraneSheet& sheet
+) const
+{
+    return deltaT_;
+}
+
+
+Foam::scalar Foam::sheetIntegrators::newmark::cutDeltaT(const scalar dt)
+{
+    const scalar dtNew = cutFactor_*dt;
+    if (dtNew < minDeltaT_*(1 - SMALL))
+    {
+        return -1;
+    }
+    deltaT_ = dtNew;
+    return dtNew;
+}
+
+
+bool Foam::sheetIntegrators::newmark::advance
+(
+    membraneSheet& sheet,
+    const scalar t,
+    const scalar dt
+)
+{
+    if (sheet.loads().volumeControl())
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Entry volume of " << dict_.name() << ": volume control is "
+            << "not available with integration " << type() << " (the "
+            << "bordered system is not implemented); use pressure or "
+            << "integration explicit" << exit(FatalIOError);
+    }
+
+    const label n = sheet.points().size();
+    const scalar t1 = t + dt;
+
+    // The state at t
+    const pointField x0(sheet.points());
+    const vectorField v0(sheet.velocities());
+    const vectorField fInt0(sheet.internalForces());
+    const vectorField fExt0(sheet.externalForces());
+    const scalarField& m = sheet.masses();
+    const scalar c = inertia_ ? sheet.damping() : 0;
+    const labelList& onTool = sheet.nodeTool();
+
+    // The dofs: a basis of the free directions of every node
+    const vector ePS = sheet.planeStrainDirection();
+    vector b1(1, 0, 0), b2(0, 1, 0);
+    label nPerNode = 3;
+    if (sheet.planeStrain())
+    {
+        // Two unit vectors normal to the plane-strain direction
+        vector a = (mag(ePS.x()) < 0.9 ? vector(1, 0, 0) : vector(0, 1, 0));
+        b1 = a - (a & ePS)*ePS;
+        b1 /= mag(b1);
+        b2 = ePS ^ b1;
+        nPerNode = 2;
+    }
+    const vector b3 = b1 ^ b2;
+    const FixedList<vector, 3> basis({b1, b2, b3});
+
+    labelList dof0(n, -1);
+    label nDof = 0;
+    boolList fixed(n, false);
+    forAll(dof0, i)
+    {
+        if (sheet.clamped()[i] || sheet.nodeStuck(i))
+        {
+            fixed[i] = true;
+            continue;
+        }
+        dof0[i] = nDof;
+        nDof += nPerNode;
+    }
+
+    // The acceleration at t from the equation of motion (0 on a tool)
+    vectorField a0(n, Zero);
+    if (inertia_)
+    {
+        forAll(a0, i)
+        {
+            if (!fixed[i] && onTool[i] < 0)
+            {
+                a0[i] = (fExt0[i] - fInt0[i])/m[i] - c*v0[i];
+                if (sheet.planeStrain())
+                {
+                    a0[i] -= (a0[i] & ePS)*ePS;
+                }
+            }
+        }
+    }
+
+    const scalar dadx = 1/(beta_*sqr(dt));
+    const scalar dvdx = inertia_ ? gamma_/(beta_*dt) : 1/dt;
+
+    // Kinematics of the scheme at positions x
+    vectorField a1(n, Zero);
+    vectorField v1(n, Zero);
+    auto kinematics = [&](const pointField& x)
+    {
+        forAll(x, i)
+        {
+            if (sheet.nodeStuck(i))
+            {
+                v1[i] = v0[i];
+                a1[i] = Zero;
+            }
+            else if (fixed[i])
+            {
+                v1[i] = (x[i] - x0[i])/dt;
+                a1[i] = Zero;
+            }
+            else if (inertia_)
+            {
+                a1[i] =
+                    dadx*(x[i] - x0[i] - dt*v0[i])
+                  - (0.5/beta_ - 1)*a0[i];
+                v1[i] = v0[i] + dt*((1 - gamma_)*a0[i] + gamma_*a1[i]);
+            }
+            else
+            {
+                v1[i] = (x[i] - x0[i])/dt;
+            }
+        }
+    };
+
+    // Residual on the dofs at positions x; the force scale of the
+    // convergence test
+    eVec R(nDof);
+    scalar fScale = 0;
+    auto residual = [&](const pointField& x) -> scalar
+    {
+        kinematics(x);
+        sheet.setTrialState(x, v1, t1);
+        const vectorField& fi = sheet.internalForces();
+        const vectorField& fe = sheet.externalForces();
+        scalar si = 0, se = 0, sa = 0;
+        forAll(x, i)
+        {
+            if (dof0[i] < 0) continue;
+            vector r = fi[i] - fe[i];
+            vector ma(Zero);
+            if (inertia_)
+            {
+                ma = m[i]*(a1[i] + c*v1[i]);
+                r += ma;
+            }
+            for (label k = 0; k < nPerNode; ++k)
+            {
+                R(dof0[i] + k) = r & basis[k];
+                si += sqr(fi[i] & basis[k]);
+                se += sqr(fe[i] & basis[k]);
+                sa += sqr(ma & basis[k]);
+            }
+        }
+        fScale = Foam::sqrt(max(si, max(se, sa)));
+        return R.norm();
+    };
+
+    // Predictor: a1 = a0 (the quasi-static one: the velocity continues)
+    pointField x(x0);
+    forAll(x, i)
+    {
+        if (fixed[i])
+        {
+            x[i] = sheet.prescribedPosition(i, t1);
+        }
+        else if (inertia_)
+        {
+            x[i] = x0[i] + dt*v0[i] + 0.5*sqr(dt)*a0[i];
+        }
+        else
+        {
+            x[i] = x0[i] + dt*v0[i];
+        }
+    }
+    if (sheet.planeStrain())
+    {
+        const pointField& X0 = sheet.referencePoints();
+        forAll(x, i)
+        {
+            x[i] -= ((x[i] - X0[i]) & ePS)*ePS;
+        }
+    }
+
+    scalar r = residual(x);
+    DynamicList<scalar> history;
+    history.append(r);
+
+    const std::vector<label> none;
+    std::vector<Eigen::Triplet<double>> triplets;
+    scalar solveTime = 0;
+    scalar shift = 0;
+    word used;
+    bool converged = (r <= tolerance_*fScale || r < VSMALL);
+    label iter = 0;
+
+    while (!converged && iter < maxIterations_)
+    {
+        ++iter;
+
+        // The tangent on the dofs
+        triplets.clear();
+        const scalar mFactor =
+            inertia_ ? (dadx + c*gamma_/(beta_*dt)) : 0;
+        forAll(x, i)
+        {
+            if (dof0[i] < 0) continue;
+            for (label k = 0; k < nPerNode; ++k)
+            {
+                triplets.emplace_back
+                (
+                    dof0[i] + k, dof0[i] + k, mFactor*m[i]
+                );
+            }
+        }
+        scalar diagMax = 0;
+        sheet.triangleTangents
+        (
+            dvdx,
+            [&](const label ti, const scalarSquareMatrix& Ke)
+            {
+                const FixedList<label, 3>& tp = sheet.triangles()[ti];
+                for (label a = 0; a < 3; ++a)
+                {
+                    const label da = dof0[tp[a]];
+                    if (da < 0) continue;
+                    for (label b = 0; b < 3; ++b)
+                    {
+                        const label db = dof0[tp[b]];
+                        if (db < 0) continue;
+                        tensor Kab;
+                        for (direction p = 0; p < 3; ++p)
+                        {
+                            for (direction q = 0; q < 3; ++q)
+                            {
+                                Kab(p, q) = Ke(3*a + p, 3*b + q);
+                            }
+                        }
+                        for (label k = 0; k < nPerNode; ++k)
+                        {
+                            const vector Kb = Kab.T() & basis[k];
+                            for (label l = 0; l < nPerNode; ++l)
+                            {
+                                const scalar kkl = Kb & basis[l];
+                                // row k of a, column l of b
+                                triplets.emplace_back(da + k, db + l, kkl);
+                                if (a == b && k == l)
+                                {
+                                    diagMax = max(diagMax, mag(kkl));
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        );
+        forAll(x, i)
+        {
+            if (dof0[i] >= 0)
+            {
+                diagMax = max(diagMax, mFactor*m[i]);
+            }
+        }
+
+        spMat K(nDof, nDof);
+        K.setFromTriplets(triplets.begin(), triplets.end());
+
+        // Solve, with a diagonal shift where the tangent is singular
+        // (a flat membrane has no stiffness across its plane) or the
+        // step does not lower the residual
+        eVec du(nDof);
+        bool ok = false;
+        while (true)
+        {
+            spMat Ks(K);
+            if (shift > 0)
+            {
+                for (label k = 0; k < nDof; ++k)
+                {
+                    Ks.coeffRef(k, k) += shift*diagMax;
+                }
+            }
+            cpuTime timer;
+            ok = linearSolve(linearSolver_, Ks, -R, du, used);
+            solveTime += timer.cpuTimeIncrement();
+
+            if (ok)
+            {
+                // Backtracking line search on |R|
+                const pointField xStart(x);
+                const scalar rStart = r;
+                scalar lambda = 1;
+                bool decreased = false;
+                for (label ls = 0; ls < 30; ++ls)
+                {
+                    x = xStart;
+                    forAll(x, i)
+                    {
+                        if (dof0[i] < 0) continue;
+                        for (label k = 0; k < nPerNode; ++k)
+                        {
+                            x[i] += (lambda*du(dof0[i] + k))*basis[k];
+                        }
+                    }
+                    r = residual(x);
+                    if (std::isfinite(r) && r < (1 - 1e-4*lambda)*rStart)
+                    {
+                        decreased = true;
+                        break;
+                    }
+                    lambda *= 0.5;
+                }
+                if (decreased)
+                {
+                    break;
+                }
+                x = xStart;
+                r = residual(x);
+                ok = false;
+            }
+
+            // No solution or no decrease: raise the shift
+            shift = (shift > 0 ? 100*shift : 1e-8);
+            if (shift > 1)
+            {
+                break;
+            }
+        }
+
+        if (!ok)
+        {
+            break;
+        }
+
+        // The shift is a globalisation only: lower it again
+        shift = (shift > 1e-8 ? 0.01*shift : 0);
+
+        history.append(r);
+        converged = (r <= tolerance_*fScale);
+    }
+
+    nIterations_ += iter;
+
+    Info<< type() << ": t = " << t1 << " dt = " << dt << " Newton "
+        << iter << (converged ? "" : " NOT CONVERGED") << " |R| =";
+    for (const scalar rk : history)
+    {
+        Info<< ' ' << rk;
+    }
+    Info<< " (tol " << tolerance_*fScale << ", " << used
+        << ") solve " << solveTime << " s" << endl;
+
+    if (!converged)
+    {
+        // Back to the state at t
+        sheet.setTrialState(x0, v0, t);
+        return false;
+    }
+
+    sheet.finishImplicitStep(t, dt, x0, v0, fInt0, fExt0);
+    ++nSteps_;
+
+    // The next step
+    if (iter <= growIterations_)
+    {
+        deltaT_ = min(growFactor_*deltaT_, maxDeltaT_);
+    }
+
+    return true;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,191 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::sheetIntegrators::newmark
+
+Description
+    Implicit integration of the membrane sheet (integration implicit):
+    Newmark's average acceleration (beta = 1/4, gamma = 1/2, unconditionally
+    stable and without numerical dissipation for a linear system) on the
+    node positions, solved by Newton-Raphson:
+
+    \verbatim
+        a1 = (x1 - x0 - dt v0)/(beta dt^2) - (1/(2 beta) - 1) a0
+        v1 = v0 + dt ((1 - gamma) a0 + gamma a1)
+        R(x1) = M (a1 + c v1) + f_int(x1, v1) - f_ext(x1) = 0
+        K = (1/(beta dt^2) + c gamma/(beta dt)) M + df/dx|_(v1(x1))
+    \endverbatim
+
+    with a0 from the equation of motion at the start of the step (so that
+    a restart or a switch of scheme needs no stored acceleration; 0 on the
+    nodes on a tool).  The element tangents are central differences of the
+    element force (membraneSheet::triangleTangents): they carry the rate
+    dependence of the viscous law through v1(x1) and the follower
+    pressure.  Clamped and stuck nodes are eliminated (prescribed
+    positions), plane strain removes the component along its direction
+    (two dofs per node).  The tools act after the converged step as in the
+    explicit scheme (kinematic contact: projection on the tool surface and
+    the contact law on the velocity).
+
+    The linear solve is Eigen's (coefficient linearSolver): direct (the
+    default: SimplicialLDLT when the tangent is symmetric, to 1e-10 of its
+    norm, SparseLU otherwise, e.g. under a follower pressure), LDLT, LU,
+    BiCGSTAB (incomplete-LU preconditioner) or CG (diagonal
+    preconditioner).  A backtracking line search halves the Newton step
+    until |R| decreases; where it cannot (or the factorisation fails) a
+    diagonal shift (regularisation of the tangent only, not of the
+    residual) is raised and the iteration repeated.
+
+    The step adapts: it grows by growFactor after a step converged in at
+    most growIterations iterations, and a step that does not converge in
+    maxIterations is cut by cutFactor and retried from the last converged
+    state; below minDeltaT the run stops (the solver keeps the last good
+    time).  Every step logs its Newton iterations, residual norms and the
+    time of its linear solves.
+
+    Coefficients (sub-dictionary implicitCoeffs, defaults printed):
+    \verbatim
+        deltaT          1e-3;   // first step [s]
+        minDeltaT       1e-8;   // [s]
+        maxDeltaT       0.1;    // [s]
+        tolerance       1e-8;   // |R| <= tolerance max(|f_int|, |f_ext|, |M a|)
+        maxIterations   15;
+        growIterations  4;
+        growFactor      1.5;
+        cutFactor       0.5;
+        beta            0.25;
+        gamma           0.5;
+        linearSolver    direct; // LDLT | LU | BiCGSTAB | CG
+    \endverbatim
+
+SourceFiles
+    newmark.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sheetIntegrators_newmark_H
+#define sheetIntegrators_newmark_H
+
+#include "sheetIntegrator.H"
+#include "pointField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace sheetIntegrators
+{
+
+/*---------------------------------------------------------------------------*                           Class newmark Declaration
+\*---------------------------------------------------------------------------*/
+
+class newmark
+:
+    public sheetIntegrator
+{
+protected:
+
+    // Protected Data
+
+        //- The name of the coefficients' sub-dictionary
+        const word coeffsName_;
+
+        //- Inertia and damping (false: quasi-static)
+        const bool inertia_;
+
+        //- The coefficients
+        const dictionary coeffs_;
+
+        scalar beta_;
+        scalar gamma_;
+        scalar tolerance_;
+        label maxIterations_;
+        label growIterations_;
+        scalar growFactor_;
+        scalar cutFactor_;
+        scalar minDeltaT_;
+        scalar maxDeltaT_;
+        word linearSolver_;
+
+        //- The step proposed for the next step [s]
+        scalar deltaT_;
+
+        //- Number of steps and Newton iterations (summary)
+        label nSteps_;
+        label nIterations_;
+
+
+    // Protected Member Functions
+
+        //- Construct with the coefficients' name and inertia
+        newmark
+        (
+            const dictionary& dict,
+            const word& coeffsName,
+            const bool inertia
+        );
+
+
+public:
+
+    //- Runtime type information
+    TypeName("implicit");
+
+
+    // Constructors
+
+        //- Construct from membraneProperties
+        explicit newmark(const dictionary& dict);
+
+
+    //- Destructor
+    virtual ~newmark() = default;
+
+
+    // Member Functions
+
+        //- The adaptive step
+        virtual scalar deltaT(const membraneSheet& sheet) const;
+
+        //- One implicit step
+        virtual bool advance
+        (
+            membraneSheet& sheet,
+            const scalar t,
+            const scalar dt
+        );
+
+        //- The step after a failure
+        virtual scalar cutDeltaT(const scalar dt);
+
+        //- The entry of the smallest step
+        virtual word minDeltaTEntry() const
+        {
+            return coeffsName_ + "/minDeltaT";
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace sheetIntegrators
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
