@@ -118,9 +118,10 @@ Foam::sheetIntegrators::newmark::newmark
     coeffsName_(coeffsName),
     inertia_(inertia),
     coeffs_(dict.subOrEmptyDict(coeffsName)),
-    beta_(0.25),
-    gamma_(0.5),
+    beta_(0.3025),
+    gamma_(0.6),
     tolerance_(1e-8),
+    dxTolerance_(1e-12),
     maxIterations_(15),
     growIterations_(4),
     growFactor_(1.5),
@@ -135,10 +136,19 @@ Foam::sheetIntegrators::newmark::newmark
     Info<< "    " << coeffsName_ << endl;
     if (inertia_)
     {
-        beta_ = formFlow::readBoundedCoeff(coeffs_, "beta", 1e-3, 0.5, 0.25);
-        gamma_ = formFlow::readBoundedCoeff(coeffs_, "gamma", 0.5, 1, 0.5);
+        // gamma > 1/2 damps the highest frequencies (the trapezoidal rule,
+        // gamma = 1/2, rings in the non-smooth wrinkling response), beta
+        // (gamma + 1/2)^2/4 keeps it unconditionally stable
+        gamma_ = formFlow::readBoundedCoeff(coeffs_, "gamma", 0.5, 1, 0.6);
+        beta_ = formFlow::readBoundedCoeff
+        (
+            coeffs_, "beta", 0.25*sqr(gamma_ + 0.5), 0.5,
+            0.25*sqr(gamma_ + 0.5)
+        );
     }
     tolerance_ = formFlow::readPositiveCoeff(coeffs_, "tolerance", 1e-8);
+    dxTolerance_ =
+        formFlow::readPositiveCoeff(coeffs_, "displacementTolerance", 1e-12);
     maxIterations_ = formFlow::readCount(coeffs_, "maxIterations", 15, 1);
     growIterations_ = formFlow::readCount(coeffs_, "growIterations", 4, 0);
     growFactor_ = formFlow::readBoundedCoeff(coeffs_, "growFactor", 1, 10, 1.5);
@@ -314,7 +324,21 @@ bool Foam::sheetIntegrators::newmark::advance
     auto residual = [&](const pointField& x) -> scalar
     {
         kinematics(x);
-        sheet.setTrialState(x, v1, t1);
+
+        // A trial state the law rejects (a collapsed element): no
+        // residual, the line search or the step cut goes back
+        const bool throwing = FatalError.throwExceptions(true);
+        try
+        {
+            sheet.setTrialState(x, v1, t1);
+        }
+        catch (const Foam::error&)
+        {
+            FatalError.throwExceptions(throwing);
+            return GREAT;
+        }
+        FatalError.throwExceptions(throwing);
+
         const vectorField& fi = sheet.internalForces();
         const vectorField& fe = sheet.externalForces();
         scalar si = 0, se = 0, sa = 0;
@@ -367,6 +391,13 @@ bool Foam::sheetIntegrators::newmark::advance
     }
 
     scalar r = residual(x);
+    if (!(r < GREAT))
+    {
+        Info<< type() << ": t = " << t1 << " dt = " << dt
+            << " the predictor is rejected by the law" << endl;
+        sheet.setTrialState(x0, v0, t);
+        return false;
+    }
     DynamicList<scalar> history;
     history.append(r);
 
@@ -376,6 +407,7 @@ bool Foam::sheetIntegrators::newmark::advance
     scalar shift = 0;
     word used;
     bool converged = (r <= tolerance_*fScale || r < VSMALL);
+    bool smallStep = false;
     label iter = 0;
 
     while (!converged && iter < maxIterations_)
@@ -398,6 +430,10 @@ bool Foam::sheetIntegrators::newmark::advance
             }
         }
         scalar diagMax = 0;
+        const bool throwing = FatalError.throwExceptions(true);
+        bool tangentOk = true;
+        try
+        {
         sheet.triangleTangents
         (
             dvdx,
@@ -438,6 +474,16 @@ bool Foam::sheetIntegrators::newmark::advance
                 }
             }
         );
+        }
+        catch (const Foam::error&)
+        {
+            tangentOk = false;
+        }
+        FatalError.throwExceptions(throwing);
+        if (!tangentOk)
+        {
+            break;
+        }
         forAll(x, i)
         {
             if (dof0[i] >= 0)
@@ -468,6 +514,25 @@ bool Foam::sheetIntegrators::newmark::advance
             ok = linearSolve(linearSolver_, Ks, -R, du, used);
             solveTime += timer.cpuTimeIncrement();
 
+            // A correction below the displacement tolerance: converged
+            // (at the round-off floor of the residual the line search
+            // cannot lower it any more)
+            if (ok && du.lpNorm<Eigen::Infinity>() < dxTolerance_)
+            {
+                forAll(x, i)
+                {
+                    if (dof0[i] < 0) continue;
+                    for (label k = 0; k < nPerNode; ++k)
+                    {
+                        x[i] += du(dof0[i] + k)*basis[k];
+                    }
+                }
+                r = residual(x);
+                smallStep = (r < GREAT);
+                ok = smallStep;
+                break;
+            }
+
             if (ok)
             {
                 // Backtracking line search on |R|
@@ -487,7 +552,7 @@ bool Foam::sheetIntegrators::newmark::advance
                         }
                     }
                     r = residual(x);
-                    if (std::isfinite(r) && r < (1 - 1e-4*lambda)*rStart)
+                    if (r < GREAT && r < (1 - 1e-4*lambda)*rStart)
                     {
                         decreased = true;
                         break;
@@ -520,7 +585,7 @@ bool Foam::sheetIntegrators::newmark::advance
         shift = (shift > 1e-8 ? 0.01*shift : 0);
 
         history.append(r);
-        converged = (r <= tolerance_*fScale);
+        converged = (r <= tolerance_*fScale || smallStep);
     }
 
     nIterations_ += iter;

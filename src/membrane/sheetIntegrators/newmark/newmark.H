@@ -62,6 +62,7 @@ Description
         minDeltaT       1e-8;   // [s]
         maxDeltaT       0.1;    // [s]
         tolerance       1e-8;   // |R| <= tolerance max(|f_int|, |f_ext|, |M a|)
+        displacementTolerance 1e-12; // [m] or a Newton correction below it
         maxIterations   15;
         growIterations  4;
         growFactor      1.5;
@@ -112,6 +113,7 @@ protected:
         scalar beta_;
         scalar gamma_;
         scalar tolerance_;
+        scalar dxTolerance_;
         label maxIterations_;
         label growIterations_;
         scalar growFactor_;

@@ -1,0 +1,234 @@
+"""Implicit and quasi-static integration of membraneFormingFoam (issue 14).
+
+The entry integration of constant/membraneProperties (explicit, the
+default | implicit | quasiStatic, or a table of (time scheme)) under the
+existing verifications of the explicit scheme, with their bands:
+
+- free inflation of the clamped Mooney-Rivlin disc against the independent
+  axisymmetric shooting reference (formflow.membraneReference), within 2%
+  (the band of test_membrane_inflation.py), under implicit, and under
+  quasiStatic after an implicit start (the switch of scheme at a time);
+- the energy balance W_ext = U + K + D within 2% (same band);
+- the gravity sag against the dead-load reference within 2% (same band);
+- Newton's quadratic convergence from the logged residual sequences;
+- a restart from a write time under implicit continues the run;
+- explicit stays the default and is unchanged by naming it;
+- bad input: an unknown scheme, a Newton failure at the smallest step.
+"""
+
+import re
+import shutil
+
+import numpy as np
+import pytest
+from foamlib import FoamFile
+
+from conftest import run_app
+from formflow.foamcase import get_entry, set_entry  # noqa: E402
+from formflow.membraneReference import H0, reference_pole_height  # noqa: E402
+from test_membrane_inflation import (copy_tutorial, mesh_and_run,  # noqa: E402
+                                     pole_height_errors, read_monitor)
+
+NEWTON_RE = re.compile(
+    r"^(implicit|quasiStatic): t = (\S+) dt = (\S+) Newton (\d+)"
+    r"( NOT CONVERGED)? \|R\| =([^(]*)\(tol (\S+),", re.M)
+
+
+def newton_steps(log):
+    """[(scheme, t, dt, iterations, converged, residuals, tol)]"""
+    out = []
+    for m in NEWTON_RE.finditer(log):
+        out.append((m.group(1), float(m.group(2)), float(m.group(3)),
+                    int(m.group(4)), m.group(5) is None,
+                    [float(r) for r in m.group(6).split()],
+                    float(m.group(7))))
+    return out
+
+
+def implicit_case(tmp_path, name, integration, coeffs, endTime=None):
+    case = copy_tutorial(tmp_path, name)
+    props = case / "constant" / "membraneProperties"
+    with open(props, "a") as f:
+        f.write("\nintegration %s;\n%s\n" % (integration, coeffs))
+    cd = case / "system" / "controlDict"
+    # a monitor line every step: the implicit steps are few
+    text = cd.read_text().replace("writeInterval   10;", "writeInterval   1;")
+    cd.write_text(text)
+    if endTime is not None:
+        set_entry(cd, "endTime", endTime)
+    return case
+
+
+@pytest.fixture(scope="module")
+def implicit_inflation(tmp_path_factory, foam_env):
+    case = implicit_case(tmp_path_factory.mktemp("implicit"), "case",
+                         "implicit",
+                         "implicitCoeffs { deltaT 0.01; maxDeltaT 0.02; }")
+    log = mesh_and_run(foam_env, case)
+    return case, log, read_monitor(case)
+
+
+def test_implicit_inflation_pole_height(implicit_inflation):
+    case, log, mon = implicit_inflation
+    assert "Selecting sheet integration implicit" in log
+    steps = newton_steps(log)
+    assert steps and all(s[4] for s in steps)
+    # the whole 1.2 s in steps of 0.01-0.02 s (the explicit run takes
+    # thousands)
+    assert len(steps) < 150
+    errors = pole_height_errors(mon, [1000, 3000, 5000])
+    print("implicit pole height errors:", errors, len(steps), "steps")
+    # 2%: the band of the explicit scheme (test_membrane_inflation.py;
+    # measured there -1.8% at 1000 Pa, -0.6% above; implicit -1.96% to
+    # -0.6%, the same damped dynamics)
+    for pk, e in errors.items():
+        assert abs(e) < 0.02, (pk, e)
+
+
+def test_implicit_inflation_energy_balance(implicit_inflation):
+    case, log, mon = implicit_inflation
+    W = mon["externalWork"]
+    balance = (mon["internalEnergy"] + mon["kineticEnergy"]
+               + mon["dissipatedEnergy"] - mon["contactWork"])
+    err = np.max(np.abs(W - balance)) / W[-1]
+    print("implicit energy balance error", err)
+    # 2%, as the explicit scheme (issue 4); average acceleration adds no
+    # numerical dissipation of its own for a linear system
+    assert err < 0.02
+    assert mon["dissipatedEnergy"][-1] > 0.01 * W[-1]
+
+
+def test_newton_quadratic_convergence(implicit_inflation):
+    """Near the solution the residual falls quadratically: with e_k =
+    |R_k|/|R_0|, log e_(k+1)/log e_k -> 2 (a linear rate rho gives
+    1 + log rho/log e_k -> 1).  The last ratio of every step of at least
+    four iterations whose last residual is above the round-off floor
+    (1e-3 of the tolerance)."""
+    case, log, mon = implicit_inflation
+    ratios = []
+    for scheme, t, dt, it, ok, res, tol in newton_steps(log):
+        if it < 4 or res[-1] < 1e-3 * tol:
+            continue
+        e = np.array(res) / res[0]
+        ratios.append(np.log(e[-1]) / np.log(e[-2]))
+    print("log ratios", np.round(ratios, 2))
+    assert len(ratios) >= 3
+    assert 1.6 < np.median(ratios) < 3.0
+
+
+def test_quasi_static_inflation_after_switch(tmp_path, foam_env):
+    """quasiStatic from 0.2 s (1400 Pa), after an implicit start: a flat
+    unstressed membrane has no stiffness across its plane, the static
+    problem at p > 0 starts singular there; the dynamic scheme's mass
+    carries it off the plane.  The pole height against the reference on
+    the ramp above the switch and at the hold within 2%."""
+    case = implicit_case(
+        tmp_path, "qs", "((0 implicit) (0.2 quasiStatic))",
+        "implicitCoeffs { deltaT 0.005; maxDeltaT 0.01; }\n"
+        "quasiStaticCoeffs { deltaT 0.01; maxDeltaT 0.05; }")
+    log = mesh_and_run(foam_env, case)
+    assert "Time = 0.2: sheet integration switches to quasiStatic" in log
+    steps = newton_steps(log)
+    qs = [s for s in steps if s[0] == "quasiStatic"]
+    assert qs and all(s[4] for s in qs)
+    assert min(s[1] for s in qs) > 0.2
+    mon = read_monitor(case)
+    errors = pole_height_errors(mon, [3000, 5000])
+    print("quasiStatic pole height errors:", errors, len(qs), "steps")
+    for pk, e in errors.items():
+        assert abs(e) < 0.02, (pk, e)
+    # without inertia no kinetic energy is made: a static state
+    assert mon["kineticEnergy"][-1] < 1e-6 * mon["internalEnergy"][-1]
+
+
+def test_gravity_sag_implicit(tmp_path, foam_env):
+    """test_membrane_inflation.test_gravity_sag under implicit: the sag
+    under g = 300 m/s2 against the dead-load reference within 2%."""
+    g = 300.0
+    case = implicit_case(tmp_path, "sag", "implicit",
+                         "implicitCoeffs { deltaT 0.005; maxDeltaT 0.02; }",
+                         endTime=0.6)
+    props = case / "constant" / "membraneProperties"
+    del FoamFile(props)["pressure"]
+    set_entry(props, "gravity", "(0 0 %g)" % -g)
+    log = mesh_and_run(foam_env, case)
+    mon = read_monitor(case)
+    assert mon["enclosedVolume"][-1] < 0
+    assert mon["kineticEnergy"][-1] < 1e-6 * mon["internalEnergy"][-1]
+    Hsim = mon["maxDisplacement"][-1]
+    Href = reference_pole_height(0.0, w=1200 * H0 * g)
+    print("implicit sag", Hsim, Href, Hsim / Href - 1)
+    assert Hsim == pytest.approx(Href, rel=0.02)
+
+
+def test_implicit_restart(tmp_path, foam_env, implicit_inflation):
+    """Restart at the write time 0.6 under implicit: the sheet at 1.2 s
+    within 1e-4 of the pole height of the uninterrupted run.  The schemes
+    keep no state of their own (the acceleration comes from the equation
+    of motion); the restarted run begins with the first step deltaT
+    again, hence not bit for bit."""
+    full, log, mon = implicit_inflation
+    case = tmp_path / "restart"
+    shutil.copytree(full, case, ignore=shutil.ignore_patterns(
+        "postProcessing", "0.8", "1", "1.2", "log*"))
+    set_entry(case / "system" / "controlDict", "startFrom", "latestTime")
+    log2 = run_app(foam_env, ["membraneFormingFoam"], case).stdout
+    assert "Selecting sheet integration implicit" in log2
+    first = newton_steps(log2)[0]
+    assert first[1] == pytest.approx(0.61)
+    H = mon["maxDisplacement"][-1]
+    mon2 = read_monitor_from(case, "0.6")
+    print("restart", mon2["maxDisplacement"][-1], H)
+    assert mon2["maxDisplacement"][-1] == pytest.approx(H, rel=1e-4)
+
+
+def read_monitor_from(case, start):
+    from formflow.studies import load_dat
+    return load_dat(case / "postProcessing" / "membrane" / start
+                    / "membrane.dat")
+
+
+def test_explicit_is_the_default(tmp_path, foam_env):
+    """integration explicit names the default: the same files, bit for
+    bit (the explicit step is today's central difference)."""
+    runs = []
+    for name, extra in [("default", ""), ("named", "integration explicit;")]:
+        case = copy_tutorial(tmp_path, name)
+        props = case / "constant" / "membraneProperties"
+        with open(props, "a") as f:
+            f.write("\n" + extra + "\n")
+        set_entry(case / "system" / "controlDict", "endTime", 0.02)
+        set_entry(case / "system" / "controlDict", "writeInterval", 0.02)
+        log = mesh_and_run(foam_env, case)
+        assert "Selecting sheet integration explicit" in log
+        runs.append(case)
+    for f in ["polyMesh/points", "h", "sigma1"]:
+        a = (runs[0] / "0.02" / f).read_bytes()
+        b = (runs[1] / "0.02" / f).read_bytes()
+        assert a == b, f
+
+
+def test_unknown_scheme(tmp_path, foam_env):
+    case = copy_tutorial(tmp_path)
+    with open(case / "constant" / "membraneProperties", "a") as f:
+        f.write("\nintegration semiImplicit;\n")
+    log = mesh_and_run(foam_env, case, expect_fail=True)
+    assert "semiImplicit" in log
+    assert "integration" in log
+    assert "membraneProperties" in log
+    assert "implicit" in log and "quasiStatic" in log
+
+
+def test_newton_failure_at_min_step(tmp_path, foam_env):
+    """One Newton iteration allowed, a tolerance no step reaches and the
+    smallest step equal to the first: the run stops naming the entry and
+    keeps the last good time (the start)."""
+    case = implicit_case(
+        tmp_path, "fail", "implicit",
+        "implicitCoeffs { deltaT 0.01; minDeltaT 0.005; maxIterations 1; "
+        "tolerance 1e-30; displacementTolerance 1e-30; }")
+    log = mesh_and_run(foam_env, case, expect_fail=True)
+    assert "implicitCoeffs/minDeltaT" in log
+    assert "the last good time is 0 (the start time)" in log
+    assert "NOT CONVERGED" in log
+    assert not (case / "0.2").exists()
