@@ -192,6 +192,8 @@ def test_explicit_is_the_default(tmp_path, foam_env):
     """integration explicit names the default: the same files, bit for
     bit (the explicit step is today's central difference)."""
     runs = []
+    # the second case's membraneProperties ends with
+    #     integration explicit;
     for name, extra in [("default", ""), ("named", "integration explicit;")]:
         case = copy_tutorial(tmp_path, name)
         props = case / "constant" / "membraneProperties"
