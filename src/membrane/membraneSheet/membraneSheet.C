@@ -586,7 +586,8 @@ Foam::membraneSheet::membraneSheet
     enclosedVolume_(0),
     referenceVolume_(0),
     dtOld_(0),
-    nSteps_(-1)
+    nSteps_(-1),
+    maxPenetration_(0)
 {
     Info<< "Sheet: model "
         << dict.getOrDefault<word>("sheetModel", "hyperelastic")

@@ -321,6 +321,9 @@ class membraneSheet
             //- Number of steps taken
             label nSteps_;
 
+            //- Largest penetration of the last implicit step [m]
+            scalar maxPenetration_;
+
 
     // Private Member Functions
 
@@ -717,10 +720,20 @@ public:
                 return triPoints_;
             }
 
+            //- The contact offset of every node [m] (contactOffset)
+            tmp<scalarField> contactOffsets() const
+            {
+                return contact_->offset().offset(*this);
+            }
+
             //- End an implicit step from t to t + dt: the tools and the
             //  plane strain on the converged positions, the forces there,
             //  the energies (external work, damping and viscous
-            //  dissipation, kinetic energy of v) and the counters
+            //  dissipation, kinetic energy of v) and the counters.  With
+            //  penalty contact (penaltyTol >= 0) the tools are in the
+            //  converged state already: only the contact state of the
+            //  nodes within penaltyTol of a tool is set and the contact
+            //  work added; else the tools act kinematically (applyTools)
             void finishImplicitStep
             (
                 const scalar t,
@@ -728,8 +741,17 @@ public:
                 const pointField& xOld,
                 const vectorField& vOld,
                 const vectorField& fIntOld,
-                const vectorField& fExtOld
+                const vectorField& fExtOld,
+                const scalar penaltyTol = -1,
+                const scalar contactWork = 0
             );
+
+            //- Penalty contact: the largest penetration of the last
+            //  implicit step [m]
+            scalar maxPenetration() const
+            {
+                return maxPenetration_;
+            }
 
 
         // Output

@@ -100,7 +100,9 @@ void Foam::membraneSheet::finishImplicitStep
     const pointField& xOld,
     const vectorField& vOld,
     const vectorField& fIntOld,
-    const vectorField& fExtOld
+    const vectorField& fExtOld,
+    const scalar penaltyTol,
+    const scalar contactWork
 )
 {
     const scalar c = damping_;
@@ -123,8 +125,22 @@ void Foam::membraneSheet::finishImplicitStep
     // The tools (kinematic contact, as the explicit step) on the converged
     // positions; the velocity step of the position update is dt
     applyPlaneStrain();
-    applyTools(t + dt, dt, dt, xOld);
-    applyPlaneStrain();
+    if (penaltyTol >= 0)
+    {
+        if (tools().size())
+        {
+            maxPenetration_ = contact_->setPenaltyContact
+            (
+                t + dt, x_, contactOffsets(), clamped_, penaltyTol
+            );
+            contact_->addWork(contactWork);
+        }
+    }
+    else
+    {
+        applyTools(t + dt, dt, dt, xOld);
+        applyPlaneStrain();
+    }
 
     calcForces(t + dt);
     dissipatedEnergy_ += viscousPower_*dt;

@@ -315,6 +315,36 @@ public:
                 scalar& dissipated
             );
 
+            //- Penalty contact (implicit integration): the force of the
+            //  tools on a node at x with velocity v at time t (step dt)
+            //  and offset o [N]: kappa times the penetration of the offset
+            //  surface along the tool's normal, and the regularised
+            //  Coulomb friction -mu f_n vt/sqrt(|vt|^2 + eps^2) of the
+            //  tool's law (vt relative to the tool)
+            vector penaltyForce
+            (
+                const point& x,
+                const vector& v,
+                const scalar t,
+                const scalar dt,
+                const scalar o,
+                const scalar kappa,
+                const scalar eps
+            ) const;
+
+            //- Penalty contact: the contact state (tool, normal, time of
+            //  first contact) of the nodes within tol of the offset
+            //  surface of a tool (two tools: squeezed) at time t; returns
+            //  the largest penetration of the offset surface [m]
+            scalar setPenaltyContact
+            (
+                const scalar t,
+                const pointField& x,
+                const scalarField& o,
+                const boolList& clamped,
+                const scalar tol
+            );
+
             //- Add the work of a tool's reaction on a stuck node [J]
             void addWork(const scalar w)
             {

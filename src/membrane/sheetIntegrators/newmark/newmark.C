@@ -129,6 +129,10 @@ Foam::sheetIntegrators::newmark::newmark
     minDeltaT_(1e-8),
     maxDeltaT_(0.1),
     linearSolver_("direct"),
+    contact_("kinematic"),
+    penaltyFactor_(1e3),
+    penetrationTolerance_(1e-5),
+    frictionVelocity_(1e-4),
     deltaT_(1e-3),
     nSteps_(0),
     nIterations_(0)
@@ -168,6 +172,20 @@ Foam::sheetIntegrators::newmark::newmark
             << exit(FatalIOError);
     }
     Info<< "        linearSolver " << linearSolver_ << endl;
+
+    contact_ = coeffs_.getOrDefault<word>("contact", "kinematic");
+    if (contact_ != "penalty" && contact_ != "kinematic")
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entry contact " << contact_ << " of " << coeffs_.name()
+            << ": penalty or kinematic expected" << exit(FatalIOError);
+    }
+    Info<< "        contact " << contact_ << endl;
+    penaltyFactor_ = formFlow::readPositiveCoeff(coeffs_, "penaltyFactor", 1e3);
+    penetrationTolerance_ =
+        formFlow::readPositiveCoeff(coeffs_, "penetrationTolerance", 1e-5);
+    frictionVelocity_ =
+        formFlow::readPositiveCoeff(coeffs_, "frictionVelocity", 1e-4);
 
     if (minDeltaT_ > deltaT_ || deltaT_ > maxDeltaT_)
     {
@@ -283,6 +301,17 @@ bool Foam::sheetIntegrators::newmark::advance
         }
     }
 
+    // Penalty contact: the offsets at the start of the step, the
+    // stiffness of every node (set at the first tangent)
+    const bool penalty = (contact_ == "penalty" && sheet.tools().size());
+    const scalarField offsets
+    (
+        penalty ? sheet.contactOffsets() : tmp<scalarField>(new scalarField(n, 0))
+    );
+    scalarField kappa(n, 0);
+    vectorField fc(n, Zero);
+    const toolContact& tools = sheet.contact();
+
     const scalar dadx = 1/(beta_*sqr(dt));
     const scalar dvdx = inertia_ ? gamma_/(beta_*dt) : 1/dt;
 
@@ -346,6 +375,15 @@ bool Foam::sheetIntegrators::newmark::advance
         {
             if (dof0[i] < 0) continue;
             vector r = fi[i] - fe[i];
+            if (penalty && kappa[i] > 0)
+            {
+                fc[i] = tools.penaltyForce
+                (
+                    x[i], v1[i], t1, dt, offsets[i], kappa[i],
+                    frictionVelocity_
+                );
+                r -= fc[i];
+            }
             vector ma(Zero);
             if (inertia_)
             {
@@ -406,7 +444,9 @@ bool Foam::sheetIntegrators::newmark::advance
     scalar solveTime = 0;
     scalar shift = 0;
     word used;
-    bool converged = (r <= tolerance_*fScale || r < VSMALL);
+    // With tools the contact stiffness is set at the first tangent: at
+    // least one iteration
+    bool converged = !penalty && (r <= tolerance_*fScale || r < VSMALL);
     bool smallStep = false;
     label iter = 0;
 
@@ -492,6 +532,104 @@ bool Foam::sheetIntegrators::newmark::advance
             }
         }
 
+        if (penalty)
+        {
+            // The stiffness of the nodes: penaltyFactor times the node's
+            // mean diagonal, fixed for the step (then the residual with
+            // it)
+            if (iter == 1)
+            {
+                scalarField diag(nDof, 0);
+                for (const auto& tr : triplets)
+                {
+                    const label row = tr.row();
+                    if (row == tr.col())
+                    {
+                        diag[row] += tr.value();
+                    }
+                }
+                forAll(x, i)
+                {
+                    if (dof0[i] < 0) continue;
+                    scalar d = 0;
+                    for (label k = 0; k < nPerNode; ++k)
+                    {
+                        d += diag[dof0[i] + k];
+                    }
+                    kappa[i] = penaltyFactor_*d/nPerNode;
+                }
+                r = residual(x);
+                history[0] = r;
+            }
+
+            // The contact blocks: central differences of the node force
+            const scalar h = 1e-3*penetrationTolerance_;
+            forAll(x, i)
+            {
+                if (dof0[i] < 0 || kappa[i] <= 0) continue;
+                point xp(x[i]);
+                vector vp(v1[i]);
+                const vector f0 = tools.penaltyForce
+                (
+                    xp, vp, t1, dt, offsets[i], kappa[i], frictionVelocity_
+                );
+                // Only where a tool is near enough to act within the
+                // step: within the search distance the force is 0 outside
+                if (magSqr(f0) == 0)
+                {
+                    bool near = false;
+                    for (label k = 0; k < 3 && !near; ++k)
+                    {
+                        near = magSqr
+                        (
+                            tools.penaltyForce
+                            (
+                                xp - (10*penetrationTolerance_)*basis[k],
+                                vp, t1, dt, offsets[i], kappa[i],
+                                frictionVelocity_
+                            )
+                        ) > 0;
+                    }
+                    if (!near) continue;
+                }
+                tensor Kc(Zero);
+                for (direction q = 0; q < 3; ++q)
+                {
+                    point xq(xp);
+                    vector vq(vp);
+                    xq[q] += h;
+                    vq[q] += dvdx*h;
+                    const vector fp = tools.penaltyForce
+                    (
+                        xq, vq, t1, dt, offsets[i], kappa[i],
+                        frictionVelocity_
+                    );
+                    xq[q] -= 2*h;
+                    vq[q] -= 2*dvdx*h;
+                    const vector fm = tools.penaltyForce
+                    (
+                        xq, vq, t1, dt, offsets[i], kappa[i],
+                        frictionVelocity_
+                    );
+                    for (direction p = 0; p < 3; ++p)
+                    {
+                        Kc(p, q) = -(fp[p] - fm[p])/(2*h);
+                    }
+                }
+                for (label k = 0; k < nPerNode; ++k)
+                {
+                    const vector Kb = Kc.T() & basis[k];
+                    for (label l = 0; l < nPerNode; ++l)
+                    {
+                        triplets.emplace_back
+                        (
+                            dof0[i] + k, dof0[i] + l, Kb & basis[l]
+                        );
+                    }
+                }
+            }
+        }
+
         spMat K(nDof, nDof);
         K.setFromTriplets(triplets.begin(), triplets.end());
 
@@ -528,8 +666,10 @@ bool Foam::sheetIntegrators::newmark::advance
                     }
                 }
                 r = residual(x);
-                smallStep = (r < GREAT);
-                ok = smallStep;
+                // ... only near the solution (a stiff contact or a
+                // singular tangent makes small corrections far from it)
+                smallStep = (r <= Foam::sqrt(tolerance_)*fScale);
+                ok = (r < GREAT);
                 break;
             }
 
@@ -606,7 +746,35 @@ bool Foam::sheetIntegrators::newmark::advance
         return false;
     }
 
-    sheet.finishImplicitStep(t, dt, x0, v0, fInt0, fExt0);
+    if (penalty)
+    {
+        // Contact work: the trapezoidal rule on the displacements, the
+        // force at t from the same stiffness
+        scalar W = 0;
+        forAll(x, i)
+        {
+            if (kappa[i] <= 0) continue;
+            const vector f0 = tools.penaltyForce
+            (
+                x0[i], v0[i], t, dt, offsets[i], kappa[i], frictionVelocity_
+            );
+            W += 0.5*((f0 + fc[i]) & (x[i] - x0[i]));
+        }
+        sheet.finishImplicitStep
+        (
+            t, dt, x0, v0, fInt0, fExt0, penetrationTolerance_, W
+        );
+        if (sheet.maxPenetration() > penetrationTolerance_)
+        {
+            Info<< type() << ": t = " << t1 << " penetration "
+                << sheet.maxPenetration() << " m above penetrationTolerance "
+                << penetrationTolerance_ << " (raise penaltyFactor)" << endl;
+        }
+    }
+    else
+    {
+        sheet.finishImplicitStep(t, dt, x0, v0, fInt0, fExt0);
+    }
     ++nSteps_;
 
     // The next step

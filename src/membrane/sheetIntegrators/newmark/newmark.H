@@ -36,9 +36,18 @@ Description
     dependence of the viscous law through v1(x1) and the follower
     pressure.  Clamped and stuck nodes are eliminated (prescribed
     positions), plane strain removes the component along its direction
-    (two dofs per node).  The tools act after the converged step as in the
-    explicit scheme (kinematic contact: projection on the tool surface and
-    the contact law on the velocity).
+    (two dofs per node).  Tools (coefficient contact):
+    - kinematic (default): after the converged step as in the explicit
+      scheme (projection on the offset surface, the contact law on the
+      velocity, stuck nodes prescribed in the next step);
+    - penalty (experimental): in the Newton iteration, a normal force
+      kappa g on the penetration g of the offset surface, kappa =
+      penaltyFactor times the node's diagonal of the tangent, and the
+      regularised Coulomb friction mu f_n vt/sqrt(|vt|^2 + eps^2), eps =
+      frictionVelocity; its tangent by central differences; a node within
+      penetrationTolerance of the offset surface is in contact (heat),
+      larger penetrations are logged.  Not for perfectStick.  On the hat
+      forming Newton stalls on the faceted tools (see the README).
 
     The linear solve is Eigen's (coefficient linearSolver): direct (the
     default: SimplicialLDLT when the tangent is symmetric, to 1e-10 of its
@@ -63,6 +72,7 @@ Description
         maxDeltaT       0.1;    // [s]
         tolerance       1e-8;   // |R| <= tolerance max(|f_int|, |f_ext|, |M a|)
         displacementTolerance 1e-12; // [m] or a Newton correction below it
+                                // with |R| <= sqrt(tolerance) max(...)
         maxIterations   15;
         growIterations  4;
         growFactor      1.5;
@@ -70,6 +80,10 @@ Description
         beta            0.25;
         gamma           0.5;
         linearSolver    direct; // LDLT | LU | BiCGSTAB | CG
+        contact         kinematic; // penalty
+        penaltyFactor   1e3;    // penalty
+        penetrationTolerance 1e-5; // [m] penalty
+        frictionVelocity 1e-4;  // [m/s] penalty
     \endverbatim
 
 SourceFiles
@@ -121,6 +135,20 @@ protected:
         scalar minDeltaT_;
         scalar maxDeltaT_;
         word linearSolver_;
+
+        //- Contact: penalty (in the Newton iteration) or kinematic (the
+        //  explicit scheme's projection after the step)
+        word contact_;
+
+        //- Penalty stiffness over the node's diagonal of the tangent [-]
+        scalar penaltyFactor_;
+
+        //- Penetration reported against this tolerance, and the distance
+        //  from the offset surface within which a node is in contact [m]
+        scalar penetrationTolerance_;
+
+        //- Regularisation velocity of the Coulomb friction [m/s]
+        scalar frictionVelocity_;
 
         //- The step proposed for the next step [s]
         scalar deltaT_;

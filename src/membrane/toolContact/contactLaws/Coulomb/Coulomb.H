@@ -91,6 +91,12 @@ public:
             return mu_;
         }
 
+        //- The friction coefficient of the penalty contact
+        virtual scalar frictionCoeff() const
+        {
+            return mu_;
+        }
+
         //- The tangential velocity reduced by mu dvn, the surface's
         //  velocity when that stops it
         virtual vector slide

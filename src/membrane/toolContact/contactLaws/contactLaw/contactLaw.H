@@ -108,6 +108,14 @@ public:
             return false;
         }
 
+        //- Friction coefficient of the regularised Coulomb force of the
+        //  penalty contact (implicit integration) [-]: 0 frictionless;
+        //  negative: the law has no such form (perfect stick)
+        virtual scalar frictionCoeff() const
+        {
+            return 0;
+        }
+
         //- Velocity after the impulse: vBase the velocity of the surface
         //  [m/s], vt the tangential velocity relative to it and magVt its
         //  magnitude [m/s], dvn the magnitude of the normal velocity

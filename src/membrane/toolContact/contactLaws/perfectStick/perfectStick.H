@@ -65,6 +65,11 @@ public:
     // Member Functions
 
         //- True: the node moves with the tool
+        virtual scalar frictionCoeff() const
+        {
+            return -1;
+        }
+
         virtual bool stick() const
         {
             return true;
