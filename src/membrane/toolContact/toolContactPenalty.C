@@ -53,7 +53,7 @@ Foam::vector Foam::toolContact::penaltyForce
             FatalErrorInFunction
                 << "Tool " << tools_[k].name() << ": contact law "
                 << tools_[k].law().type() << " has no penalty form "
-                << "(implicit integration); use Coulomb or frictionless"
+                << "(implicit integration, contact penalty): frictionCoeff() < 0"
                 << exit(FatalError);
         }
         if (mu > 0)
