@@ -234,3 +234,68 @@ def test_newton_failure_at_min_step(tmp_path, foam_env):
     assert "the last good time is 0 (the start time)" in log
     assert "NOT CONVERGED" in log
     assert not (case / "0.2").exists()
+
+
+def plate_implicit(tmp_path, foam_env, contact, law):
+    """test_membrane_inflation.test_contact_plate under implicit: the
+    square patch inflated onto a flat plate 10 mm above it.  Returns the
+    case, the highest point above the plate [m], the monitor and the
+    energy balance error with the contact work."""
+    from test_membrane_inflation import last_time, plate_stl, square_case
+    from formflow.foamcase import read_list as read_points
+    zPlate = H0 + 0.01
+    mu = "mu 0.3;" if law == "Coulomb" else ""
+    case = square_case(
+        tmp_path, law,
+        "clampedPatches (edges);\n"
+        "pressure table ((0 0) (0.2 20000) (0.3 20000));\n"
+        "damping 200;\n"
+        "integration implicit;\n"
+        "implicitCoeffs { deltaT 0.002; maxDeltaT 0.01; contact %s; }\n"
+        "tools { plate { file plate.stl; contactLaw %s; %s "
+        "searchDistance 0.05; } }\n" % (contact, law, mu),
+        tools={"plate.stl": plate_stl(zPlate, -1)})
+    log = mesh_and_run(foam_env, case)
+    assert "contact %s" % contact in log
+    steps = newton_steps(log)
+    print(contact, law, len(steps), "steps",
+          sum(1 for s in steps if not s[4]), "cut")
+    pts = np.asarray(read_points(case / last_time(case) / "polyMesh"
+                                 / "points"), dtype=float)
+    above = pts[:, 2].max() - zPlate
+    mon = read_monitor(case)
+    W = mon["externalWork"] + mon["contactWork"]
+    balance = (mon["internalEnergy"] + mon["kineticEnergy"]
+               + mon["dissipatedEnergy"])
+    err = np.max(np.abs(W - balance)) / np.max(np.abs(W))
+    print(contact, law, "highest point above the plate", above,
+          "energy balance error", err)
+    return case, above, mon, err
+
+
+CONTACTS = [("kinematic", "Coulomb"), ("penalty", "frictionless"),
+            ("penalty", "Coulomb")]
+
+
+@pytest.mark.parametrize("contact,law", CONTACTS)
+def test_contact_plate_implicit(tmp_path, foam_env, contact, law):
+    """No node above the plate (kinematic: to 1e-9 m as explicit; penalty:
+    to its penetrationTolerance 1e-5 m; measured -5e-6, 2.3e-6, 1.6e-6
+    m) and part of the sheet in contact (0.2, the explicit test's)."""
+    case, above, mon, err = plate_implicit(tmp_path, foam_env, contact, law)
+    assert above <= (1e-9 if contact == "kinematic" else 1e-5)
+    assert mon["contactFraction"][-1] > 0.2
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "issue 14 open: the implicit contact's energy is not balanced "
+    "(measured: kinematic 57x W, penalty frictionless 7.7 %, Coulomb "
+    "11 %: the kinematic contact work assumes the explicit half-step "
+    "velocities; the penalty spring energy and the scheme's own "
+    "dissipation at impact are not reported)"))
+@pytest.mark.parametrize("contact,law", CONTACTS)
+def test_contact_plate_implicit_energy(tmp_path, foam_env, contact, law):
+    """The energy balance with the contact work within 5% (the band of
+    the explicit test)."""
+    case, above, mon, err = plate_implicit(tmp_path, foam_env, contact, law)
+    assert err < 0.05

@@ -309,6 +309,11 @@ bool Foam::sheetIntegrators::newmark::advance
         penalty ? sheet.contactOffsets() : tmp<scalarField>(new scalarField(n, 0))
     );
     scalarField kappa(n, 0);
+
+    // The friction's regularisation velocity: at least the penetration
+    // tolerance per step, so that its kink is no sharper in position than
+    // the normal penalty (a sharper one stalls Newton at small steps)
+    const scalar epsV = max(frictionVelocity_, penetrationTolerance_/dt);
     vectorField fc(n, Zero);
     const toolContact& tools = sheet.contact();
 
@@ -380,7 +385,7 @@ bool Foam::sheetIntegrators::newmark::advance
                 fc[i] = tools.penaltyForce
                 (
                     x[i], v1[i], t1, dt, offsets[i], kappa[i],
-                    frictionVelocity_
+                    epsV
                 );
                 r -= fc[i];
             }
@@ -571,7 +576,7 @@ bool Foam::sheetIntegrators::newmark::advance
                 vector vp(v1[i]);
                 const vector f0 = tools.penaltyForce
                 (
-                    xp, vp, t1, dt, offsets[i], kappa[i], frictionVelocity_
+                    xp, vp, t1, dt, offsets[i], kappa[i], epsV
                 );
                 // Only where a tool is near enough to act within the
                 // step: within the search distance the force is 0 outside
@@ -586,7 +591,7 @@ bool Foam::sheetIntegrators::newmark::advance
                             (
                                 xp - (10*penetrationTolerance_)*basis[k],
                                 vp, t1, dt, offsets[i], kappa[i],
-                                frictionVelocity_
+                                epsV
                             )
                         ) > 0;
                     }
@@ -602,14 +607,14 @@ bool Foam::sheetIntegrators::newmark::advance
                     const vector fp = tools.penaltyForce
                     (
                         xq, vq, t1, dt, offsets[i], kappa[i],
-                        frictionVelocity_
+                        epsV
                     );
                     xq[q] -= 2*h;
                     vq[q] -= 2*dvdx*h;
                     const vector fm = tools.penaltyForce
                     (
                         xq, vq, t1, dt, offsets[i], kappa[i],
-                        frictionVelocity_
+                        epsV
                     );
                     for (direction p = 0; p < 3; ++p)
                     {
@@ -756,7 +761,7 @@ bool Foam::sheetIntegrators::newmark::advance
             if (kappa[i] <= 0) continue;
             const vector f0 = tools.penaltyForce
             (
-                x0[i], v0[i], t, dt, offsets[i], kappa[i], frictionVelocity_
+                x0[i], v0[i], t, dt, offsets[i], kappa[i], epsV
             );
             W += 0.5*((f0 + fc[i]) & (x[i] - x0[i]));
         }
