@@ -30,6 +30,13 @@ namespace viscosityLaws
 }
 }
 
+const Foam::Enum<Foam::viscosityLaws::CrossWLF::pressureShiftType>
+Foam::viscosityLaws::CrossWLF::pressureShiftNames
+({
+    { pressureShiftType::Tstar, "Tstar" },
+    { pressureShiftType::TstarAndA2, "TstarAndA2" },
+});
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -46,6 +53,31 @@ Foam::viscosityLaws::CrossWLF::CrossWLF(const dictionary& dict)
     D3_ = formFlow::readNonNegativeCoeff(coeffs, "D3", 0);
     A1_ = formFlow::readPositiveCoeff(coeffs, "A1");
     A2_ = formFlow::readPositiveCoeff(coeffs, "A2");
+
+    // Default: the form of the cards written before the option (A2
+    // constant), so that an old card gives the old viscosity
+    const bool shiftGiven = coeffs.found("pressureShift");
+    pressureShift_ = pressureShiftNames.getOrDefault
+    (
+        "pressureShift",
+        coeffs,
+        pressureShiftType::Tstar
+    );
+    formFlow::echoEntry
+    (
+        "pressureShift",
+        pressureShiftNames[pressureShift_],
+        !shiftGiven
+    );
+
+    if (!shiftGiven && D3_ > 0)
+    {
+        WarningInFunction
+            << "D3 = " << D3_ << " > 0 without pressureShift in "
+            << coeffs.name() << ": read as pressureShift Tstar (A2 constant)."
+            << nl << "    Cards from Moldflow's seven-coefficient form "
+            << "(A2 = A2~ + D3 p) need pressureShift TstarAndA2." << endl;
+    }
     etaInf_ = formFlow::readNonNegativeCoeff(coeffs, "etaInf", 0);
     etaMax_ = formFlow::readPositiveCoeff(coeffs, "etaMax", 1e12);
 
@@ -73,7 +105,7 @@ Foam::scalar Foam::viscosityLaws::CrossWLF::eta0
 ) const
 {
     const scalar dT = T - Tstar(p);
-    const scalar denom = A2_ + dT;
+    const scalar denom = A2(p) + dT;
 
     if (denom <= 0)
     {

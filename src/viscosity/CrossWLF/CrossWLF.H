@@ -26,13 +26,23 @@ Description
     \f]
     \f[
         \eta_0 = \min\left(\eta_{max},
-        D_1 \exp\left(-\frac{A_1 (T - T^*)}{A_2 + T - T^*}\right)\right),
+        D_1 \exp\left(-\frac{A_1 (T - T^*)}{A_2(p) + T - T^*}\right)\right),
         \qquad T^* = D_2 + D_3 p
     \f]
 
-    with eta0 = etaMax where A2 + T - T* <= 0 (the WLF form diverges
+    with eta0 = etaMax where A2(p) + T - T* <= 0 (the WLF form diverges
     there; below T* it grows above D1 very fast).  Doerr et al. print the
     exponent without its minus sign; this is the standard form.
+
+    The pressure shift (pressureShift) is either
+    - TstarAndA2: A2(p) = A2 + D3 p, the card's A2 being A2~ of
+      Moldflow's seven-coefficient form (D1, D2, D3, A1, A2~, n, tauStar),
+      where most published Cross-WLF data come from: the WLF pole
+      T* - A2 stays at D2 - A2~ at any pressure;
+    - Tstar (default, the form of the cards before this option): A2
+      constant, only T* moves with p.
+    With D3 = 0 both are the same.  A card with D3 > 0 and no
+    pressureShift entry is read as Tstar with a warning.
 
     Dictionary (viscosity, or its CrossWLFCoeffs sub-dictionary):
     \verbatim
@@ -42,7 +52,8 @@ Description
     D2      323.15; // T* at p = 0 [K] > 0
     D3      0;      // pressure shift of T* [K/Pa] >= 0, default 0
     A1      26.0;   // WLF constant [-] > 0
-    A2      51.6;   // WLF constant [K] > 0
+    A2      51.6;   // WLF constant [K] > 0 (A2~ with TstarAndA2)
+    pressureShift TstarAndA2; // TstarAndA2 | Tstar, default Tstar
     etaInf  0;      // infinite-shear viscosity [Pa s] >= 0, default 0
     etaMax  1e12;   // cap of eta0 [Pa s] > 0, default 1e12
     \endverbatim
@@ -56,6 +67,7 @@ SourceFiles
 #define formFlowViscosityLawsCrossWLF_H
 
 #include "viscosityLaw.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -72,6 +84,21 @@ class CrossWLF
 :
     public viscosityLaw
 {
+public:
+
+    //- What the pressure moves: T* alone, or T* and A2 (Moldflow)
+    enum class pressureShiftType
+    {
+        Tstar,
+        TstarAndA2
+    };
+
+    //- The names of pressureShiftType
+    static const Enum<pressureShiftType> pressureShiftNames;
+
+
+private:
+
     // Private Data
 
         //- Power-law index [-]
@@ -92,8 +119,11 @@ class CrossWLF
         //- WLF constant [-]
         scalar A1_;
 
-        //- WLF constant [K]
+        //- WLF constant [K] (A2~ of the seven-coefficient form)
         scalar A2_;
+
+        //- What the pressure moves
+        pressureShiftType pressureShift_;
 
         //- Infinite-shear viscosity [Pa s]
         scalar etaInf_;
@@ -115,7 +145,7 @@ public:
     virtual wordList coeffNames() const
     {
         return {"n", "tauStar", "D1", "D2", "D3", "A1", "A2", "etaInf",
-            "etaMax"};
+            "etaMax", "pressureShift"};
     }
 
 
@@ -135,6 +165,22 @@ public:
         scalar Tstar(const scalar p) const
         {
             return D2_ + D3_*p;
+        }
+
+        //- The WLF constant A2 [K] at p [Pa]: A2~ + D3 p (TstarAndA2) or
+        //  A2 (Tstar)
+        scalar A2(const scalar p) const
+        {
+            return
+                pressureShift_ == pressureShiftType::TstarAndA2
+              ? A2_ + D3_*p
+              : A2_;
+        }
+
+        //- What the pressure moves
+        pressureShiftType pressureShift() const
+        {
+            return pressureShift_;
         }
 
         //- Dynamic viscosity [Pa s] at T [K], shearRate [1/s], p [Pa]
