@@ -112,3 +112,19 @@ __all__ = [
     "planarForceEndCorrected", "discForceEndCorrected",
     "measuredEndCorrection", "fitInverseLength",
 ]
+
+
+def slipPlanarForce(mu, V, L, h):
+    """Full slip on both plates, Newtonian, traction-free edge: uniform
+    plane-strain extension, F/W = 8 mu L V/h (REFERENCE.md, lubricated
+    squeeze and free edges): the normal stress -p + 2 mu dv/dy =
+    -4 mu V/h on the plates of width 2L (p = 2 mu V/h from the free
+    edge, where -p + 2 mu du/dx = 0)."""
+    return 8.0*mu*np.asarray(L, float)*V/np.asarray(h, float)
+
+
+def slipDiscForce(mu, V, R, h):
+    """Full slip on both discs, Newtonian, traction-free edge: uniform
+    biaxial extension u_r = V r/(2h), F = 3 pi mu R^2 V/h (p = mu V/h
+    from the free edge, normal stress -p - 2 mu V/h on the discs)."""
+    return 3.0*np.pi*mu*np.asarray(R, float)**2*V/np.asarray(h, float)
