@@ -23,7 +23,7 @@ formFlow::keywordCheck::check
         "etaSolid", "cAlpha", "pMin", "pressureCouplingFloor",
         "airCompressibilityAlpha", "debugPressure", "verbose",
         "alphaTolerance", "Tmin", "Tmax", "Umax", "air", "A0", "plausibleT",
-        "checkTemperatureRange"
+        "checkTemperatureRange", "faceShearRate"
     }
 );
 if (squeezeFlowProperties.isDict("air"))
@@ -110,6 +110,14 @@ const symmTensor A0
         "A0",
         symmTensor(1.0/3.0, 0, 0, 1.0/3.0, 0, 1.0/3.0)
     )
+);
+
+// The viscous face coefficients: the law at the face shear rate (yes:
+// second order in a shear-thinning wall layer) or the interpolated cell
+// viscosities (no, the default: the scheme of older cases)
+const Switch faceShearRate
+(
+    formFlow::readEntry<Switch>(squeezeFlowProperties, "faceShearRate", false)
 );
 
 Info<< "Physics: thermal " << thermal

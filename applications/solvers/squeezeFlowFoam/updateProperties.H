@@ -4,4 +4,12 @@ mixture.correctThermo();
 gradU = fvc::grad(U);
 mixture.correctViscosity(gradU);
 
-surfaceScalarField muf("muf", fvc::interpolate(mixture.mu()));
+// The viscous face coefficients (faceShearRate: the law at each face's own
+// shear rate, else the interpolated cell viscosities)
+surfaceScalarField muf
+(
+    "muf",
+    faceShearRate
+  ? mixture.faceViscosity(U, gradU)
+  : fvc::interpolate(mixture.mu())
+);

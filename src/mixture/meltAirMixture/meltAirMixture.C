@@ -296,6 +296,75 @@ void Foam::meltAirMixture::correctViscosity(const volTensorField& gradU)
 }
 
 
+Foam::tmp<Foam::surfaceScalarField> Foam::meltAirMixture::faceViscosity
+(
+    const volVectorField& U,
+    const volTensorField& gradU
+) const
+{
+    const surfaceVectorField nf(mesh_.Sf()/mesh_.magSf());
+
+    surfaceTensorField gradUf(fvc::interpolate(gradU));
+    gradUf += nf*(fvc::snGrad(U) - (nf & gradUf));
+
+    const surfaceScalarField shearRatef(std::sqrt(2.0)*mag(symm(gradUf)));
+    const surfaceScalarField alphaf(fvc::interpolate(alpha1_));
+    const surfaceScalarField Tf(fvc::interpolate(T_));
+    const surfaceScalarField pf(fvc::interpolate(p_));
+    const surfaceScalarField Xf(fvc::interpolate(X_));
+
+    tmp<surfaceScalarField> tmuf
+    (
+        new surfaceScalarField
+        (
+            IOobject
+            (
+                "muf",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            mesh_,
+            dimensionedScalar(dimDynamicViscosity, Zero)
+        )
+    );
+    surfaceScalarField& muf = tmuf.ref();
+
+    forAll(muf, facei)
+    {
+        muf[facei] = mixtureMu
+        (
+            alphaf[facei], Tf[facei], shearRatef[facei], pf[facei], Xf[facei]
+        );
+    }
+
+    // Boundary faces: the face fields' boundary values are the patch
+    // values (gradU's carry snGrad(U) already, the correction above adds
+    // nothing there) and, on coupled patches, the interpolated ones
+    forAll(muf.boundaryField(), patchi)
+    {
+        fvsPatchScalarField& mufp = muf.boundaryFieldRef()[patchi];
+        const scalarField& gp = shearRatef.boundaryField()[patchi];
+        const scalarField& ap = alphaf.boundaryField()[patchi];
+        const scalarField& Tp = Tf.boundaryField()[patchi];
+        const scalarField& pp = pf.boundaryField()[patchi];
+        const scalarField& Xp = Xf.boundaryField()[patchi];
+
+        forAll(mufp, facei)
+        {
+            mufp[facei] = mixtureMu
+            (
+                ap[facei], Tp[facei], gp[facei], pp[facei], Xp[facei]
+            );
+        }
+    }
+
+    return tmuf;
+}
+
+
 void Foam::meltAirMixture::correctAlpha2()
 {
     alpha2_ = 1.0 - alpha1_;

@@ -291,6 +291,22 @@ public:
             //  viscosity
             void correctViscosity(const volTensorField& gradU);
 
+            //- The mixture viscosity on the faces from the face shear
+            //  rate: the face velocity gradient is the interpolated cell
+            //  gradient with its normal part replaced by snGrad(U) (on
+            //  boundary faces the boundary value of gradU, which the
+            //  Gauss gradient corrects the same way); alpha.melt, T, p
+            //  and X linearly interpolated.  The viscous flux of a face
+            //  is then the law applied to the face's own gradient, where
+            //  interpolating the cell viscosities puts the wall cell's
+            //  shear rate, half a cell away, on the tool face (first
+            //  order in a shear-thinning wall layer)
+            tmp<surfaceScalarField> faceViscosity
+            (
+                const volVectorField& U,
+                const volTensorField& gradU
+            ) const;
+
             //- alpha.air = 1 - alpha.melt
             void correctAlpha2();
 
