@@ -24,12 +24,16 @@ across the gap, the last not converged in 400 outer iterations) and
 
 Tolerances
 - 1 % at the default mesh, the issue's band.  Measured (last step,
-  h = 0.994 mm): n = 1 -0.61 %, n = 0.5 -0.18 %, n = 0.2 +0.86 %, Cross
-  -0.12 %.  The n = 1 error is that of the tutorial stefanFilm at L/h = 20
+  h = 0.994 mm): n = 1 -0.61 %, n = 0.5 -0.18 %, n = 0.2 +0.87 %, Cross
+  -0.12 %.  At n = 0.2 this rests on the cancellation of about -1.1 %
+  discretisation error and +2.0 % of non-lubrication stress (the
+  mesh-converged limit, doc/shearThinningSqueeze.md).  The n = 1 error is that of the tutorial stefanFilm at L/h = 20
   (its README: -0.60 %).
 - Slow tier, three meshes (8, 16, 32 cells across the gap): observed
   order log2(e8 - e16)/(e16 - e32) above 1.8 (second order; first order
-  gives 1); measured 1.93 (n = 0.5), 1.95 (n = 1).
+  gives 1); measured with four steps 1.93 (n = 0.5), 1.95 (n = 1), 1.88
+  (Cross; not in the test: 40 s), 1.75 (n = 0.2, not in the test: its
+  32-cell run needs up to 950 outer iterations a step).
 """
 
 import re
