@@ -158,3 +158,16 @@ def test_free_front_in_air(tmp_path, foam_env):
     err = d["force"]/F - 1
     print("free front, traction-free vent: errors", err)
     assert np.all(np.abs(err[2:]) < 0.003), err
+
+
+def test_missing_pAmbient_names_the_entry(tmp_path, foam_env):
+    """A tractionFreePressure vent without pAmbient stops at start-up
+    with a FatalIOError naming the entry and the field file."""
+    case = make_case(foam_env, tmp_path, "stefanFilmAxisymmetric", "bad",
+                     "vent { type tractionFreePressure; "
+                     "value uniform 1e5; }", 0.02, 0.004, 0.01)
+    proc = run_app(foam_env, ["squeezeFlowFoam"], case, check=False)
+    assert proc.returncode != 0
+    assert "FOAM FATAL IO ERROR" in proc.stdout, proc.stdout[-2000:]
+    assert "pAmbient" in proc.stdout
+    assert "0/p" in proc.stdout or "boundaryField.vent" in proc.stdout
