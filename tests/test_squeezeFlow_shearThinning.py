@@ -7,7 +7,8 @@ Case: tutorials/squeezeFlowFoam/stefanFilm (planar film, no slip, the melt
 fills the gap between plates of half-length L = 20 mm, vent at x = L)
 with h0 = 1 mm, so L/h = 20 (lubrication), the default 160 x 16 mesh;
 three steps of 2 ms (0.2 % of the gap each; the force at a gap is
-quasi-steady), started from the lubrication velocity of the law (at U = 0
+quasi-steady; two steps in the default tier), started from the
+lubrication velocity of the law (at U = 0
 a shear-thinning law sits at its cap etaMax everywhere and the first outer
 iterations diverge).  Power law K = 1e4 Pa s^n, etaMax 1e5 Pa s (reached
 only where the shear rate is below 0.01 1/s at n = 0.5, 0.056 1/s at
@@ -23,11 +24,12 @@ across the gap, the last not converged in 400 outer iterations) and
 +6.94, +2.89 % (Cross, 8 and 16).
 
 Tolerances
-- 1 % at the default mesh, the issue's band.  Measured (last step,
-  h = 0.994 mm): n = 1 -0.61 %, n = 0.5 -0.18 %, n = 0.2 +0.87 %, Cross
+- 1 % at the default mesh, the issue's band.  Measured (second step,
+  h = 0.996 mm): n = 1 -0.60 %, n = 0.5 -0.18 %, n = 0.2 +0.87 %, Cross
   -0.12 %.  At n = 0.2 this rests on the cancellation of about -1.1 %
   discretisation error and +2.0 % of non-lubrication stress (the
-  mesh-converged limit, doc/shearThinningSqueeze.md).  The n = 1 error is that of the tutorial stefanFilm at L/h = 20
+  mesh-converged limit, doc/shearThinningSqueeze.md).  The n = 1 error
+  is that of the tutorial stefanFilm at L/h = 20
   (its README: -0.60 %).
 - Slow tier, three meshes (8, 16, 32 cells across the gap): observed
   order log2(e8 - e16)/(e16 - e32) above 1.8 (second order; first order
@@ -136,7 +138,7 @@ LAWS = [("powerLaw", 1.0), ("powerLaw", 0.5), ("powerLaw", 0.2),
 
 @pytest.mark.parametrize("law", LAWS, ids=["n1", "n0.5", "n0.2", "Cross"])
 def test_default_mesh_within_one_percent(tmp_path, foam_env, law):
-    case = film_case(foam_env, tmp_path, "film", law)
+    case = film_case(foam_env, tmp_path, "film", law, steps=2)
     err, log = force_error(foam_env, case, law)
     print(law, "error %+.4f %%" % (100*err))
     assert "faceShearRate  yes" in log

@@ -16,7 +16,7 @@ no contact line):
 - vented film: stefanFilmAxisymmetric (melt fills the gap to the vent at
   R = 20 mm), 4 steps of 1 % of the gap from h0 = 2 mm;
 - free front: stefanAxisymmetric (melt disc R0 = 12 mm in air, vent at
-  28 mm), 5 steps of 2 ms (0.1 % of the gap each).
+  28 mm), 4 steps of 2 ms (0.1 % of the gap each).
 
 Tolerances
 - 1 % on the vented film (the issue's band); measured +0.12, +0.08,
@@ -26,7 +26,7 @@ Tolerances
 - With p = p_amb fixed on the vent the same film gives 8/9 of the force
   (-11.0 %; the discrete viscous normal stress mu V/(3h) left on the vent
   face, see the condition's header): checked to be below -10 %, so the
-  test sees the defect the condition removes.
+  test sees the defect the condition removes (slow tier: 5 s more).
 - The vent face pressure: p - p_amb = mu V/(3h), the stress
   -2/3 mu tr(grad U) that the momentum equation applies on a zero-gradient
   outflow face (tr(grad U) there is -V/h + V/(2h), du_r/dr dropped with
@@ -34,9 +34,9 @@ Tolerances
   +0.15 % in mid-gap faces, -3 % in the two faces next to the tools,
   whose cell gradients carry the wall's boundary values; the mean
   -0.04 %).
-- 0.3 % on the free front (the issue's band; measured +0.10, +0.08,
-  +0.09 % in steps 3 to 5, +1.6 % and +0.3 % in the first two, again the outer loop from
-  U = 0).
+- 0.3 % on the free front (the issue's band; measured +0.10, +0.08 % in
+  steps 3 and 4, +1.6 % and +0.3 % in the first two, again the outer
+  loop from U = 0).
 """
 
 import math
@@ -55,7 +55,8 @@ MU = 1e4            # [Pa s], the tutorials' card
 P_AMB = 1e5         # [Pa]
 WEDGE = 72*math.sin(math.radians(2.5))*math.cos(math.radians(2.5))/math.pi
 
-TF_VENT = "vent { type tractionFreePressure; pAmbient 1e5; value uniform 1e5; }"
+TF_VENT = ("vent { type tractionFreePressure; pAmbient 1e5; "
+           "value uniform 1e5; }")
 FIXED_VENT = "vent            { type fixedValue; value uniform 1e5; }"
 
 
@@ -133,6 +134,7 @@ def test_vent_pressure_is_the_discrete_normal_stress(vented_film):
     assert abs((pv.mean() - P_AMB)/expected - 1) < 0.01
 
 
+@pytest.mark.slow
 def test_fixed_pressure_vent_misses_the_force(tmp_path, foam_env):
     """The defect the condition removes: p = p_amb on the vent, 8/9."""
     case = make_case(foam_env, tmp_path, "stefanFilmAxisymmetric", "fixed",
@@ -149,9 +151,9 @@ def test_free_front_in_air(tmp_path, foam_env):
     melt disc's free front is in the air, the force is that of its melt
     volume, F = 3 mu V/h x (melt tool area = V_melt/h), within 0.3 %."""
     case = make_case(foam_env, tmp_path, "stefanAxisymmetric", "front",
-                     TF_VENT, 0.01, 0.002, 0.01)
+                     TF_VENT, 0.008, 0.002, 0.01)
     d, log = run(foam_env, case)
-    assert len(d["time"]) == 5
+    assert len(d["time"]) == 4
     R0, h0 = 0.012, 0.002
     R2 = R0**2*h0/d["gap"]                  # melt radius^2 at gap h
     F = WEDGE*slipDiscForce(MU, d["velocity"], np.sqrt(R2), d["gap"])

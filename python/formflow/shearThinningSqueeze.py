@@ -76,7 +76,8 @@ def crossShearRate(tau, eta0, tauStar, n, etaInf=0.0):
 
     def stress(gd):
         with np.errstate(over="ignore"):
-            return (etaInf + (eta0 - etaInf)/(1 + (eta0*gd/tauStar)**(1 - n)))*gd
+            eta = etaInf + (eta0 - etaInf)/(1 + (eta0*gd/tauStar)**(1 - n))
+            return eta*gd
 
     # Bracket in y = eta0 gd/tauStar, with t = tau/tauStar: the Cross
     # stress (etaInf = 0) is tauStar y/(1 + y^(1-n)) <= tauStar y, so
