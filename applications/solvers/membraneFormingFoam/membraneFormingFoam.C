@@ -27,8 +27,8 @@ Description
     stick, Coulomb or frictionless contact.  Central-difference
     integration with a lumped mass and the stable step recomputed every
     step (see Foam::membraneSheet), or implicit (Newmark, Newton-Raphson)
-    or quasi-static (entry integration, see Foam::sheetIntegration).  Case dictionary
-    constant/membraneProperties; monitoring by the functionObject
+    or quasi-static (entry integration, see Foam::sheetIntegration).
+    Case dictionary constant/membraneProperties; monitoring by the functionObject
     membraneMonitor (libformFlowFunctionObjects) of system/controlDict,
     postProcessing/membrane/<startTime>/membrane.dat.
 
@@ -72,7 +72,8 @@ int main(int argc, char *argv[])
 {
     argList::addNote
     (
-        "Explicit finite-area membrane solver for thermoforming"
+        "Finite-area membrane solver for thermoforming (explicit, implicit or"
+        " quasi-static integration, entry integration)"
     );
     argList::addBoolOption
     (
