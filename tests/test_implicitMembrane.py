@@ -11,9 +11,12 @@ existing verifications of the explicit scheme, with their bands:
 - the energy balance W_ext = U + K + D within 2% (same band);
 - the gravity sag against the dead-load reference within 2% (same band);
 - Newton's quadratic convergence from the logged residual sequences;
-- a restart from a write time under implicit continues the run;
+- a restart from a write time under implicit continues the run with the
+  saved adaptive step (and an older state without it still restarts);
+- every linear solver (linearSolver) gives the default run's result;
 - explicit stays the default and is unchanged by naming it;
-- bad input: an unknown scheme, a Newton failure at the smallest step.
+- bad input: an unknown scheme or linear solver, a Newton failure at the
+  smallest step.
 """
 
 import re
@@ -161,25 +164,124 @@ def test_gravity_sag_implicit(tmp_path, foam_env):
     assert Hsim == pytest.approx(Href, rel=0.02)
 
 
-def test_implicit_restart(tmp_path, foam_env, implicit_inflation):
-    """Restart at the write time 0.6 under implicit: the sheet at 1.2 s
-    within 1e-4 of the pole height of the uninterrupted run.  The schemes
-    keep no state of their own (the acceleration comes from the equation
-    of motion); the restarted run begins with the first step deltaT
-    again, hence not bit for bit."""
-    full, log, mon = implicit_inflation
-    case = tmp_path / "restart"
+def restart_copy(tmp_path, full, name):
+    case = tmp_path / name
     shutil.copytree(full, case, ignore=shutil.ignore_patterns(
         "postProcessing", "0.8", "1", "1.2", "log*"))
     set_entry(case / "system" / "controlDict", "startFrom", "latestTime")
+    return case
+
+
+def test_implicit_restart(tmp_path, foam_env, implicit_inflation):
+    """Restart at the write time 0.6 under implicit.  The schemes keep no
+    state of their own (the acceleration comes from the equation of
+    motion) but the adaptive step, which the restart state holds
+    (integrationDeltaT): the restarted run takes the steps of the
+    uninterrupted one after 0.6, value for value, and its pole height at
+    1.2 s agrees within 1e-4 (the band before the step was saved); its
+    nodes within 1e-12 m (the state is written at 17 digits, the restart
+    repeats the arithmetic up to the round-off of the time, 1.2 - 1.18:
+    measured 7e-17 m on positions of 0.1 m)."""
+    full, log, mon = implicit_inflation
+    state = (full / "0.6" / "uniform" / "membraneState").read_text()
+    assert "integrationDeltaT" in state
+    case = restart_copy(tmp_path, full, "restart")
     log2 = run_app(foam_env, ["membraneFormingFoam"], case).stdout
     assert "Selecting sheet integration implicit" in log2
-    first = newton_steps(log2)[0]
-    assert first[1] == pytest.approx(0.61)
+    assert "from the restart state" in log2
+    after = [(s[1], s[2]) for s in newton_steps(log) if s[1] > 0.6 + 1e-9]
+    steps2 = [(s[1], s[2]) for s in newton_steps(log2)]
+    print("steps after 0.6: uninterrupted", after[:3], "restarted",
+          steps2[:3])
+    assert steps2[0][1] == after[0][1]
+    assert steps2 == after
     H = mon["maxDisplacement"][-1]
     mon2 = read_monitor_from(case, "0.6")
     print("restart", mon2["maxDisplacement"][-1], H)
     assert mon2["maxDisplacement"][-1] == pytest.approx(H, rel=1e-4)
+    dx = np.abs(final_points(case) - final_points(full)).max()
+    print("restart: largest node difference at 1.2 s", dx, "m")
+    assert dx < 1e-12
+
+
+def final_points(case):
+    from formflow.foamcase import read_list as read_points
+    return np.asarray(read_points(case / "1.2" / "polyMesh" / "points"),
+                      dtype=float)
+
+
+def test_implicit_restart_older_state(tmp_path, foam_env,
+                                      implicit_inflation):
+    """A state written before integrationDeltaT (the entry removed) still
+    restarts: at the first step deltaT 0.01 (the former behaviour), the
+    pole height at 1.2 s within 1e-4 of the uninterrupted run."""
+    full, log, mon = implicit_inflation
+    case = restart_copy(tmp_path, full, "older")
+    f = case / "0.6" / "uniform" / "membraneState"
+    lines = f.read_text().splitlines(keepends=True)
+    kept = [ln for ln in lines if not ln.startswith("integrationDeltaT")]
+    assert len(kept) == len(lines) - 1
+    f.write_text("".join(kept))
+    log2 = run_app(foam_env, ["membraneFormingFoam"], case).stdout
+    assert "no integrationDeltaT in the restart state" in log2
+    first = newton_steps(log2)[0]
+    assert first[1] == pytest.approx(0.61)
+    H = mon["maxDisplacement"][-1]
+    mon2 = read_monitor_from(case, "0.6")
+    assert mon2["maxDisplacement"][-1] == pytest.approx(H, rel=1e-4)
+
+
+# The linear solvers (entry linearSolver, the sparseSolver family) and
+# the factorisation each logs on the Newton lines
+LINEAR_SOLVERS = [("direct", "LDLT"), ("LDLT", "LDLT"), ("LU", "LU"),
+                  ("BiCGSTAB", "BiCGSTAB"), ("CG", "CG")]
+
+
+@pytest.mark.parametrize("solver,used", LINEAR_SOLVERS)
+def test_linear_solvers(tmp_path, foam_env, implicit_inflation, solver,
+                        used):
+    """The implicit inflation with each linear solver: every step
+    converged, the pole height against the shooting reference within
+    the 2% band of the default run, and its nodes at 1.2 s within 1e-9 m
+    of the default (direct) run: every solver converges Newton to the
+    same tolerance, 1e-8 of the force scale, about 1e-9 m of the 0.065 m
+    pole height; the iterative ones solve to 1e-12 (measured: at most
+    7.8e-17 m, round-off; direct is the default run itself).  The log
+    names the solver of each step's last solve: LDLT for direct here
+    (the tangent symmetric to 1e-10)."""
+    case = implicit_case(
+        tmp_path, solver, "implicit",
+        "implicitCoeffs { deltaT 0.01; maxDeltaT 0.02; linearSolver %s; }"
+        % solver)
+    log = mesh_and_run(foam_env, case)
+    assert "linearSolver %s" % solver in log
+    steps = newton_steps(log)
+    assert steps and all(s[4] for s in steps)
+    assert all(", %s) solve" % used in ln for ln in log.splitlines()
+               if ln.startswith("implicit: t ="))
+    mon = read_monitor(case)
+    errors = pole_height_errors(mon, [1000, 3000, 5000])
+    print(solver, "pole height errors", errors, len(steps), "steps")
+    for pk, e in errors.items():
+        assert abs(e) < 0.02, (pk, e)
+    dx = np.abs(final_points(case)
+                - final_points(implicit_inflation[0])).max()
+    print(solver, "largest node difference to direct", dx, "m")
+    assert dx < 1e-9
+
+
+def test_unknown_linear_solver(tmp_path, foam_env):
+    """An unknown linearSolver stops naming the file, the entry and the
+    valid solvers."""
+    case = implicit_case(
+        tmp_path, "badSolver", "implicit",
+        "implicitCoeffs { deltaT 0.01; linearSolver GMRES; }")
+    log = mesh_and_run(foam_env, case, expect_fail=True)
+    assert "GMRES" in log
+    assert "linearSolver" in log
+    assert "membraneProperties" in log
+    for name in ("direct", "LDLT", "LU", "BiCGSTAB", "CG"):
+        assert name in log
 
 
 def read_monitor_from(case, start):

@@ -132,8 +132,13 @@ membraneSheet sheet
     restartStatePtr.valid() ? &restartStatePtr() : nullptr
 );
 
-// Time integration of the sheet (entry integration, default explicit)
+// Time integration of the sheet (entry integration, default explicit);
+// a restart continues with the saved adaptive steps
 sheetIntegration integration(membraneProperties);
+if (restartState)
+{
+    integration.readState(*restartState);
+}
 
 // Molten-state Green-Lagrange strain (membraneSheet::faceMoltenStrain)
 const dimensionedSymmTensor zeroStrain("zero", dimless, Zero);

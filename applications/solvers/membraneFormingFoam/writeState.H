@@ -8,8 +8,9 @@
 \*---------------------------------------------------------------------------*/
 
 // Restart state at a write time: <time>/uniform/membraneState, in full
-// precision (the sheet, the heat layers, the fibre orientation and the
-// solver's monitors: each owner's entries, see sheetState), written to a
+// precision (the sheet, the heat layers, the fibre orientation, the
+// solver's monitors and the implicit schemes' steps: each owner's
+// entries, see sheetState), written to a
 // temporary file and renamed, so that a run killed while writing leaves no
 // state (see createFields.H)
 {
@@ -30,6 +31,7 @@
             fibresPtr->writeState(os);
         }
         monitors.writeState(os);
+        integration.writeState(os);
     }
     mv(dir/"membraneState.tmp", dir/"membraneState");
 }

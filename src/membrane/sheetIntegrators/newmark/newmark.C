@@ -21,10 +21,6 @@ License
 #include "cpuTime.H"
 #include "addToRunTimeSelectionTable.H"
 
-#include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
-#include <Eigen/SparseLU>
-#include <Eigen/IterativeLinearSolvers>
 #include <cmath>
 #include <vector>
 
@@ -44,65 +40,9 @@ namespace sheetIntegrators
 
 namespace
 {
-
-typedef Eigen::SparseMatrix<double> spMat;
-typedef Eigen::VectorXd eVec;
-
-//- Solve K du = b with the named solver; false on failure
-bool linearSolve
-(
-    const Foam::word& solver,
-    const spMat& K,
-    const eVec& b,
-    eVec& du,
-    Foam::word& used
-)
-{
-    Foam::word s(solver);
-    if (s == "direct")
-    {
-        const spMat A(K - spMat(K.transpose()));
-        const double asym = A.norm();
-        s = (asym <= 1e-10*K.norm() ? "LDLT" : "LU");
-    }
-    used = s;
-
-    if (s == "LDLT")
-    {
-        Eigen::SimplicialLDLT<spMat> ldlt(K);
-        if (ldlt.info() != Eigen::Success) return false;
-        du = ldlt.solve(b);
-    }
-    else if (s == "LU")
-    {
-        Eigen::SparseLU<spMat> lu;
-        lu.analyzePattern(K);
-        lu.factorize(K);
-        if (lu.info() != Eigen::Success) return false;
-        du = lu.solve(b);
-    }
-    else if (s == "BiCGSTAB")
-    {
-        Eigen::BiCGSTAB<spMat, Eigen::IncompleteLUT<double>> it;
-        it.setTolerance(1e-12);
-        it.compute(K);
-        if (it.info() != Eigen::Success) return false;
-        du = it.solve(b);
-        if (it.info() != Eigen::Success) return false;
-    }
-    else
-    {
-        Eigen::ConjugateGradient<spMat, Eigen::Lower|Eigen::Upper> it;
-        it.setTolerance(1e-12);
-        it.compute(K);
-        du = it.solve(b);
-        if (it.info() != Eigen::Success) return false;
-    }
-
-    return du.allFinite();
+    typedef Foam::sparseSolver::matrix spMat;
+    typedef Foam::sparseSolver::column eVec;
 }
-
-} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -128,7 +68,7 @@ Foam::sheetIntegrators::newmark::newmark
     cutFactor_(0.5),
     minDeltaT_(1e-8),
     maxDeltaT_(0.1),
-    linearSolver_("direct"),
+    linearSolver_(),
     contact_("kinematic"),
     penaltyFactor_(1e3),
     penetrationTolerance_(1e-5),
@@ -161,17 +101,7 @@ Foam::sheetIntegrators::newmark::newmark
     deltaT_ = formFlow::readPositiveCoeff(coeffs_, "deltaT", 1e-3);
     minDeltaT_ = formFlow::readPositiveCoeff(coeffs_, "minDeltaT", 1e-8);
     maxDeltaT_ = formFlow::readPositiveCoeff(coeffs_, "maxDeltaT", 0.1);
-    linearSolver_ = coeffs_.getOrDefault<word>("linearSolver", "direct");
-
-    const wordList solvers({"direct", "LDLT", "LU", "BiCGSTAB", "CG"});
-    if (!solvers.found(linearSolver_))
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "Entry linearSolver " << linearSolver_ << " of "
-            << coeffs_.name() << ": unknown, valid are " << solvers
-            << exit(FatalIOError);
-    }
-    Info<< "        linearSolver " << linearSolver_ << endl;
+    linearSolver_ = sparseSolver::New(coeffs_);
 
     contact_ = coeffs_.getOrDefault<word>("contact", "kinematic");
     if (contact_ != "penalty" && contact_ != "kinematic")
@@ -211,6 +141,14 @@ Foam::scalar Foam::sheetIntegrators::newmark::deltaT
 ) const
 {
     return deltaT_;
+}
+
+
+void Foam::sheetIntegrators::newmark::setRestartDeltaT(const scalar dt)
+{
+    deltaT_ = min(max(dt, minDeltaT_), maxDeltaT_);
+    Info<< type() << ": the step " << deltaT_ << " s from the restart state"
+        << endl;
 }
 
 
@@ -654,7 +592,8 @@ bool Foam::sheetIntegrators::newmark::advance
                 }
             }
             cpuTime timer;
-            ok = linearSolve(linearSolver_, Ks, -R, du, used);
+            ok = linearSolver_->solve(Ks, -R, du);
+            used = linearSolver_->used();
             solveTime += timer.cpuTimeIncrement();
 
             // A correction below the displacement tolerance: converged

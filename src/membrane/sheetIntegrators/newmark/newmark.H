@@ -49,11 +49,11 @@ Description
       larger penetrations are logged.  Not for perfectStick.  On the hat
       forming Newton stalls on the faceted tools (see the README).
 
-    The linear solve is Eigen's (coefficient linearSolver): direct (the
-    default: SimplicialLDLT when the tangent is symmetric, to 1e-10 of its
-    norm, SparseLU otherwise, e.g. under a follower pressure), LDLT, LU,
-    BiCGSTAB (incomplete-LU preconditioner) or CG (diagonal
-    preconditioner).  A backtracking line search halves the Newton step
+    The linear solve is Eigen's (coefficient linearSolver, a sparseSolver):
+    direct (the default: SimplicialLDLT when the tangent is symmetric, to
+    1e-10 of its norm, SparseLU otherwise, e.g. under a follower
+    pressure), LDLT, LU, BiCGSTAB (incomplete-LU preconditioner) or CG
+    (diagonal preconditioner).  A backtracking line search halves the Newton step
     until |R| decreases; where it cannot (or the factorisation fails) a
     diagonal shift (regularisation of the tangent only, not of the
     residual) is raised and the iteration repeated.
@@ -62,7 +62,8 @@ Description
     most growIterations iterations, and a step that does not converge in
     maxIterations is cut by cutFactor and retried from the last converged
     state; below minDeltaT the run stops (the solver keeps the last good
-    time).  Every step logs its Newton iterations, residual norms and the
+    time).  The proposed next step is restart state (restartDeltaT, see
+    sheetIntegration).  Every step logs its Newton iterations, residual norms and the
     time of its linear solves.
 
     Coefficients (sub-dictionary implicitCoeffs, defaults printed):
@@ -96,6 +97,7 @@ SourceFiles
 
 #include "sheetIntegrator.H"
 #include "pointField.H"
+#include "sparseSolver.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -134,7 +136,10 @@ protected:
         scalar cutFactor_;
         scalar minDeltaT_;
         scalar maxDeltaT_;
-        word linearSolver_;
+
+        //- The linear solver of the Newton iterations (entry
+        //  linearSolver, a sparseSolver)
+        autoPtr<sparseSolver> linearSolver_;
 
         //- Contact: penalty (in the Newton iteration) or kinematic (the
         //  explicit scheme's projection after the step)
@@ -206,6 +211,16 @@ public:
         {
             return coeffsName_ + "/minDeltaT";
         }
+
+        //- The proposed next step, for the restart state [s]
+        virtual scalar restartDeltaT() const
+        {
+            return deltaT_;
+        }
+
+        //- Continue with the step of a restart state (within minDeltaT
+        //  and maxDeltaT of this run's coefficients)
+        virtual void setRestartDeltaT(const scalar dt);
 };
 
 

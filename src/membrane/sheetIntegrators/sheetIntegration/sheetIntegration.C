@@ -18,6 +18,7 @@ License
 #include "sheetIntegration.H"
 #include "Tuple2.H"
 #include "ITstream.H"
+#include "sheetState.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -113,6 +114,52 @@ Foam::sheetIntegrator& Foam::sheetIntegration::at(const scalar t)
     }
 
     return schemes_[k];
+}
+
+
+// * * * * * * * * * * * * * * * * * Restart * * * * * * * * * * * * * * * * //
+
+void Foam::sheetIntegration::writeState(Ostream& os) const
+{
+    scalarList dts(schemes_.size());
+    forAll(schemes_, i)
+    {
+        dts[i] = schemes_[i].restartDeltaT();
+    }
+    os.writeEntry("integrationDeltaT", dts);
+}
+
+
+void Foam::sheetIntegration::readState(const dictionary& state)
+{
+    if (!state.found("integrationDeltaT", keyType::LITERAL))
+    {
+        Info<< "    integration: no integrationDeltaT in the restart state "
+            << "(an older state): the schemes start at their first deltaT"
+            << endl;
+        return;
+    }
+
+    const scalarList dts
+    (
+        sheetState::get<scalarList>(state, "integrationDeltaT")
+    );
+    if (dts.size() != schemes_.size())
+    {
+        // A schedule edited for the restart: its steps are not the saved
+        WarningInFunction
+            << "Entry integrationDeltaT of " << state.name() << " holds "
+            << dts.size() << " steps for a schedule of " << schemes_.size()
+            << " schemes: the schemes start at their first deltaT" << endl;
+        return;
+    }
+    forAll(schemes_, i)
+    {
+        if (dts[i] > 0)
+        {
+            schemes_[i].setRestartDeltaT(dts[i]);
+        }
+    }
 }
 
 

@@ -31,11 +31,17 @@ Description
     The scheme at time t is that of the last row starting at or before t
     (the first row's before its start).  The schemes keep no state of
     their own between steps (the implicit one takes the acceleration from
-    the equation of motion at the start of each step), so that a switch or
-    a restart continues from the sheet's state alone.
+    the equation of motion at the start of each step), so that a switch
+    continues from the sheet's state alone, except the adaptive step of
+    the implicit schemes: the restart state holds it (entry
+    integrationDeltaT, one step per row of the schedule, 0 for explicit;
+    owner sheetIntegrationState), so that a restarted run continues with
+    the step of the uninterrupted one.  A state without it (written
+    before) or with another number of rows restarts at the first deltaT.
 
 SourceFiles
     sheetIntegration.C
+    sheetIntegrationState.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -86,6 +92,15 @@ public:
         {
             return schemes_.size();
         }
+
+
+    // Restart
+
+        //- Write the carried steps of the schemes (integrationDeltaT)
+        void writeState(Ostream& os) const;
+
+        //- Continue with the steps of a restart state
+        void readState(const dictionary& state);
 };
 
 

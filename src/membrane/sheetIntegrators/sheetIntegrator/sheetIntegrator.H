@@ -135,6 +135,17 @@ public:
         {
             return word::null;
         }
+
+        //- The step the scheme carries from step to step, for the
+        //  restart state [s]; 0: none (the step follows from the sheet)
+        virtual scalar restartDeltaT() const
+        {
+            return 0;
+        }
+
+        //- Continue with the carried step of a restart state [s]
+        virtual void setRestartDeltaT(const scalar dt)
+        {}
 };
 
 

@@ -1,0 +1,84 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::sparseSolvers::LDLT
+
+Description
+    Eigen's SimplicialLDLT: a direct sparse Cholesky (LDL^T) factorisation,
+    for a symmetric tangent (its lower triangle is used).
+
+    \verbatim
+        linearSolver    LDLT;
+    \endverbatim
+
+SourceFiles
+    LDLT.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sparseSolvers_LDLT_H
+#define sparseSolvers_LDLT_H
+
+#include "sparseSolver.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace sparseSolvers
+{
+
+/*---------------------------------------------------------------------------*\
+                             Class LDLT Declaration
+\*---------------------------------------------------------------------------*/
+
+class LDLT
+:
+    public sparseSolver
+{
+public:
+
+    //- Runtime type information
+    TypeName("LDLT");
+
+
+    // Constructors
+
+        //- Construct from the scheme's coefficients
+        explicit LDLT(const dictionary& dict);
+
+
+    //- Destructor
+    virtual ~LDLT() = default;
+
+
+    // Member Functions
+
+        //- Solve K x = b; false on failure
+        virtual bool solve(const matrix& K, const column& b, column& x);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace sparseSolvers
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
