@@ -15,8 +15,8 @@ existing verifications of the explicit scheme, with their bands:
   saved adaptive step (and an older state without it still restarts);
 - every linear solver (linearSolver) gives the default run's result;
 - explicit stays the default and is unchanged by naming it;
-- bad input: an unknown scheme or linear solver, a Newton failure at the
-  smallest step.
+- bad input: an unknown scheme, linear solver or contact, a Newton failure
+  at the smallest step.
 """
 
 import re
@@ -336,6 +336,19 @@ def test_newton_failure_at_min_step(tmp_path, foam_env):
     assert "the last good time is 0 (the start time)" in log
     assert "NOT CONVERGED" in log
     assert not (case / "0.2").exists()
+
+
+def test_unknown_contact(tmp_path, foam_env):
+    """An unknown contact (the implicitContact family) stops naming the
+    file, the entry and the valid models."""
+    case = implicit_case(
+        tmp_path, "badContact", "implicit",
+        "implicitCoeffs { deltaT 0.01; contact glue; }")
+    log = mesh_and_run(foam_env, case, expect_fail=True)
+    assert "glue" in log
+    assert "contact" in log
+    assert "membraneProperties" in log
+    assert "kinematic" in log and "penalty" in log
 
 
 def plate_implicit(tmp_path, foam_env, contact, law):

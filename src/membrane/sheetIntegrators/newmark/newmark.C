@@ -17,6 +17,7 @@ License
 
 #include "newmark.H"
 #include "membraneSheet.H"
+#include "tensor.H"
 #include "coefficients.H"
 #include "cpuTime.H"
 #include "addToRunTimeSelectionTable.H"
@@ -69,10 +70,7 @@ Foam::sheetIntegrators::newmark::newmark
     minDeltaT_(1e-8),
     maxDeltaT_(0.1),
     linearSolver_(),
-    contact_("kinematic"),
-    penaltyFactor_(1e3),
-    penetrationTolerance_(1e-5),
-    frictionVelocity_(1e-4),
+    contact_(),
     deltaT_(1e-3),
     nSteps_(0),
     nIterations_(0)
@@ -103,19 +101,7 @@ Foam::sheetIntegrators::newmark::newmark
     maxDeltaT_ = formFlow::readPositiveCoeff(coeffs_, "maxDeltaT", 0.1);
     linearSolver_ = sparseSolver::New(coeffs_);
 
-    contact_ = coeffs_.getOrDefault<word>("contact", "kinematic");
-    if (contact_ != "penalty" && contact_ != "kinematic")
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "Entry contact " << contact_ << " of " << coeffs_.name()
-            << ": penalty or kinematic expected" << exit(FatalIOError);
-    }
-    Info<< "        contact " << contact_ << endl;
-    penaltyFactor_ = formFlow::readPositiveCoeff(coeffs_, "penaltyFactor", 1e3);
-    penetrationTolerance_ =
-        formFlow::readPositiveCoeff(coeffs_, "penetrationTolerance", 1e-5);
-    frictionVelocity_ =
-        formFlow::readPositiveCoeff(coeffs_, "frictionVelocity", 1e-4);
+    contact_ = implicitContact::New(coeffs_);
 
     if (minDeltaT_ > deltaT_ || deltaT_ > maxDeltaT_)
     {
@@ -239,21 +225,8 @@ bool Foam::sheetIntegrators::newmark::advance
         }
     }
 
-    // Penalty contact: the offsets at the start of the step, the
-    // stiffness of every node (set at the first tangent)
-    const bool penalty = (contact_ == "penalty" && sheet.tools().size());
-    const scalarField offsets
-    (
-        penalty ? sheet.contactOffsets() : tmp<scalarField>(new scalarField(n, 0))
-    );
-    scalarField kappa(n, 0);
-
-    // The friction's regularisation velocity: at least the penetration
-    // tolerance per step, so that its kink is no sharper in position than
-    // the normal penalty (a sharper one stalls Newton at small steps)
-    const scalar epsV = max(frictionVelocity_, penetrationTolerance_/dt);
-    vectorField fc(n, Zero);
-    const toolContact& tools = sheet.contact();
+    // The tools: true where they act in the Newton iteration (penalty)
+    const bool penalty = contact_->start(sheet, dt);
 
     const scalar dadx = 1/(beta_*sqr(dt));
     const scalar dvdx = inertia_ ? gamma_/(beta_*dt) : 1/dt;
@@ -318,14 +291,9 @@ bool Foam::sheetIntegrators::newmark::advance
         {
             if (dof0[i] < 0) continue;
             vector r = fi[i] - fe[i];
-            if (penalty && kappa[i] > 0)
+            if (penalty)
             {
-                fc[i] = tools.penaltyForce
-                (
-                    x[i], v1[i], t1, dt, offsets[i], kappa[i],
-                    epsV
-                );
-                r -= fc[i];
+                r -= contact_->force(i, x[i], v1[i], t1);
             }
             vector ma(Zero);
             if (inertia_)
@@ -477,9 +445,8 @@ bool Foam::sheetIntegrators::newmark::advance
 
         if (penalty)
         {
-            // The stiffness of the nodes: penaltyFactor times the node's
-            // mean diagonal, fixed for the step (then the residual with
-            // it)
+            // The contact stiffness from the diagonal of the first
+            // tangent, fixed for the step (then the residual with it)
             if (iter == 1)
             {
                 scalarField diag(nDof, 0);
@@ -491,73 +458,22 @@ bool Foam::sheetIntegrators::newmark::advance
                         diag[row] += tr.value();
                     }
                 }
-                forAll(x, i)
-                {
-                    if (dof0[i] < 0) continue;
-                    scalar d = 0;
-                    for (label k = 0; k < nPerNode; ++k)
-                    {
-                        d += diag[dof0[i] + k];
-                    }
-                    kappa[i] = penaltyFactor_*d/nPerNode;
-                }
+                contact_->setStiffness(dof0, nPerNode, diag);
                 r = residual(x);
                 history[0] = r;
             }
 
-            // The contact blocks: central differences of the node force
-            const scalar h = 1e-3*penetrationTolerance_;
+            // The contact blocks of the nodes
             forAll(x, i)
             {
-                if (dof0[i] < 0 || kappa[i] <= 0) continue;
-                point xp(x[i]);
-                vector vp(v1[i]);
-                const vector f0 = tools.penaltyForce
+                tensor Kc;
+                if
                 (
-                    xp, vp, t1, dt, offsets[i], kappa[i], epsV
-                );
-                // Only where a tool is near enough to act within the
-                // step: within the search distance the force is 0 outside
-                if (magSqr(f0) == 0)
+                    dof0[i] < 0
+                 || !contact_->tangent(i, x[i], v1[i], t1, dvdx, basis, Kc)
+                )
                 {
-                    bool near = false;
-                    for (label k = 0; k < 3 && !near; ++k)
-                    {
-                        near = magSqr
-                        (
-                            tools.penaltyForce
-                            (
-                                xp - (10*penetrationTolerance_)*basis[k],
-                                vp, t1, dt, offsets[i], kappa[i],
-                                epsV
-                            )
-                        ) > 0;
-                    }
-                    if (!near) continue;
-                }
-                tensor Kc(Zero);
-                for (direction q = 0; q < 3; ++q)
-                {
-                    point xq(xp);
-                    vector vq(vp);
-                    xq[q] += h;
-                    vq[q] += dvdx*h;
-                    const vector fp = tools.penaltyForce
-                    (
-                        xq, vq, t1, dt, offsets[i], kappa[i],
-                        epsV
-                    );
-                    xq[q] -= 2*h;
-                    vq[q] -= 2*dvdx*h;
-                    const vector fm = tools.penaltyForce
-                    (
-                        xq, vq, t1, dt, offsets[i], kappa[i],
-                        epsV
-                    );
-                    for (direction p = 0; p < 3; ++p)
-                    {
-                        Kc(p, q) = -(fp[p] - fm[p])/(2*h);
-                    }
+                    continue;
                 }
                 for (label k = 0; k < nPerNode; ++k)
                 {
@@ -690,35 +606,8 @@ bool Foam::sheetIntegrators::newmark::advance
         return false;
     }
 
-    if (penalty)
-    {
-        // Contact work: the trapezoidal rule on the displacements, the
-        // force at t from the same stiffness
-        scalar W = 0;
-        forAll(x, i)
-        {
-            if (kappa[i] <= 0) continue;
-            const vector f0 = tools.penaltyForce
-            (
-                x0[i], v0[i], t, dt, offsets[i], kappa[i], epsV
-            );
-            W += 0.5*((f0 + fc[i]) & (x[i] - x0[i]));
-        }
-        sheet.finishImplicitStep
-        (
-            t, dt, x0, v0, fInt0, fExt0, penetrationTolerance_, W
-        );
-        if (sheet.maxPenetration() > penetrationTolerance_)
-        {
-            Info<< type() << ": t = " << t1 << " penetration "
-                << sheet.maxPenetration() << " m above penetrationTolerance "
-                << penetrationTolerance_ << " (raise penaltyFactor)" << endl;
-        }
-    }
-    else
-    {
-        sheet.finishImplicitStep(t, dt, x0, v0, fInt0, fExt0);
-    }
+    // The tools on the converged step, the energies and counters
+    contact_->finish(sheet, type(), t, dt, x0, v0, fInt0, fExt0, x);
     ++nSteps_;
 
     // The next step

@@ -36,7 +36,7 @@ Description
     dependence of the viscous law through v1(x1) and the follower
     pressure.  Clamped and stuck nodes are eliminated (prescribed
     positions), plane strain removes the component along its direction
-    (two dofs per node).  Tools (coefficient contact):
+    (two dofs per node).  Tools (coefficient contact, an implicitContact):
     - kinematic (default): after the converged step as in the explicit
       scheme (projection on the offset surface, the contact law on the
       velocity, stuck nodes prescribed in the next step);
@@ -98,6 +98,7 @@ SourceFiles
 #include "sheetIntegrator.H"
 #include "pointField.H"
 #include "sparseSolver.H"
+#include "implicitContact.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -141,19 +142,9 @@ protected:
         //  linearSolver, a sparseSolver)
         autoPtr<sparseSolver> linearSolver_;
 
-        //- Contact: penalty (in the Newton iteration) or kinematic (the
-        //  explicit scheme's projection after the step)
-        word contact_;
-
-        //- Penalty stiffness over the node's diagonal of the tangent [-]
-        scalar penaltyFactor_;
-
-        //- Penetration reported against this tolerance, and the distance
-        //  from the offset surface within which a node is in contact [m]
-        scalar penetrationTolerance_;
-
-        //- Regularisation velocity of the Coulomb friction [m/s]
-        scalar frictionVelocity_;
+        //- The tools in the step (entry contact, an implicitContact:
+        //  kinematic after the step, penalty in the Newton iteration)
+        autoPtr<implicitContact> contact_;
 
         //- The step proposed for the next step [s]
         scalar deltaT_;
