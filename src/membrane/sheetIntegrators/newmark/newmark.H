@@ -51,20 +51,20 @@ Description
 
     The linear solve is Eigen's (coefficient linearSolver, a sparseSolver):
     direct (the default: SimplicialLDLT when the tangent is symmetric, to
-    1e-10 of its norm, SparseLU otherwise, e.g. under a follower
-    pressure), LDLT, LU, BiCGSTAB (incomplete-LU preconditioner) or CG
-    (diagonal preconditioner).  A backtracking line search halves the Newton step
-    until |R| decreases; where it cannot (or the factorisation fails) a
-    diagonal shift (regularisation of the tangent only, not of the
-    residual) is raised and the iteration repeated.
+    1e-10 of its norm, SparseLU otherwise, e.g. under a follower pressure),
+    LDLT, LU, BiCGSTAB (incomplete-LU preconditioner) or CG (diagonal
+    preconditioner).  A backtracking line search halves the Newton step until
+    |R| decreases; where it cannot (or the factorisation fails) a diagonal
+    shift (regularisation of the tangent only, not of the residual) is raised
+    and the iteration repeated.
 
-    The step adapts: it grows by growFactor after a step converged in at
-    most growIterations iterations, and a step that does not converge in
+    The step adapts: it grows by growFactor after a step converged in at most
+    growIterations iterations, and a step that does not converge in
     maxIterations is cut by cutFactor and retried from the last converged
     state; below minDeltaT the run stops (the solver keeps the last good
     time).  The proposed next step is restart state (restartDeltaT, see
-    sheetIntegration).  Every step logs its Newton iterations, residual norms and the
-    time of its linear solves.
+    sheetIntegration).  Every step logs its Newton iterations, residual norms
+    and the time of its linear solves.
 
     Coefficients (sub-dictionary implicitCoeffs, defaults printed):
     \verbatim
