@@ -36,7 +36,7 @@ Description
     dependence of the viscous law through v1(x1) and the follower
     pressure.  Clamped and stuck nodes are eliminated (prescribed
     positions), plane strain removes the component along its direction
-    (two dofs per node).  Tools (coefficient contact):
+    (two dofs per node).  Tools (coefficient contact, an implicitContact):
     - kinematic (default): after the converged step as in the explicit
       scheme (projection on the offset surface, the contact law on the
       velocity, stuck nodes prescribed in the next step);
@@ -49,21 +49,22 @@ Description
       larger penetrations are logged.  Not for perfectStick.  On the hat
       forming Newton stalls on the faceted tools (see the README).
 
-    The linear solve is Eigen's (coefficient linearSolver): direct (the
-    default: SimplicialLDLT when the tangent is symmetric, to 1e-10 of its
-    norm, SparseLU otherwise, e.g. under a follower pressure), LDLT, LU,
-    BiCGSTAB (incomplete-LU preconditioner) or CG (diagonal
-    preconditioner).  A backtracking line search halves the Newton step
-    until |R| decreases; where it cannot (or the factorisation fails) a
-    diagonal shift (regularisation of the tangent only, not of the
-    residual) is raised and the iteration repeated.
+    The linear solve is Eigen's (coefficient linearSolver, a sparseSolver):
+    direct (the default: SimplicialLDLT when the tangent is symmetric, to
+    1e-10 of its norm, SparseLU otherwise, e.g. under a follower pressure),
+    LDLT, LU, BiCGSTAB (incomplete-LU preconditioner) or CG (diagonal
+    preconditioner).  A backtracking line search halves the Newton step until
+    |R| decreases; where it cannot (or the factorisation fails) a diagonal
+    shift (regularisation of the tangent only, not of the residual) is raised
+    and the iteration repeated.
 
-    The step adapts: it grows by growFactor after a step converged in at
-    most growIterations iterations, and a step that does not converge in
+    The step adapts: it grows by growFactor after a step converged in at most
+    growIterations iterations, and a step that does not converge in
     maxIterations is cut by cutFactor and retried from the last converged
     state; below minDeltaT the run stops (the solver keeps the last good
-    time).  Every step logs its Newton iterations, residual norms and the
-    time of its linear solves.
+    time).  The proposed next step is restart state (restartDeltaT, see
+    sheetIntegration).  Every step logs its Newton iterations, residual norms
+    and the time of its linear solves.
 
     Coefficients (sub-dictionary implicitCoeffs, defaults printed):
     \verbatim
@@ -96,6 +97,8 @@ SourceFiles
 
 #include "sheetIntegrator.H"
 #include "pointField.H"
+#include "sparseSolver.H"
+#include "implicitContact.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -134,21 +137,14 @@ protected:
         scalar cutFactor_;
         scalar minDeltaT_;
         scalar maxDeltaT_;
-        word linearSolver_;
 
-        //- Contact: penalty (in the Newton iteration) or kinematic (the
-        //  explicit scheme's projection after the step)
-        word contact_;
+        //- The linear solver of the Newton iterations (entry
+        //  linearSolver, a sparseSolver)
+        autoPtr<sparseSolver> linearSolver_;
 
-        //- Penalty stiffness over the node's diagonal of the tangent [-]
-        scalar penaltyFactor_;
-
-        //- Penetration reported against this tolerance, and the distance
-        //  from the offset surface within which a node is in contact [m]
-        scalar penetrationTolerance_;
-
-        //- Regularisation velocity of the Coulomb friction [m/s]
-        scalar frictionVelocity_;
+        //- The tools in the step (entry contact, an implicitContact:
+        //  kinematic after the step, penalty in the Newton iteration)
+        autoPtr<implicitContact> contact_;
 
         //- The step proposed for the next step [s]
         scalar deltaT_;
@@ -206,6 +202,16 @@ public:
         {
             return coeffsName_ + "/minDeltaT";
         }
+
+        //- The proposed next step, for the restart state [s]
+        virtual scalar restartDeltaT() const
+        {
+            return deltaT_;
+        }
+
+        //- Continue with the step of a restart state (within minDeltaT
+        //  and maxDeltaT of this run's coefficients)
+        virtual void setRestartDeltaT(const scalar dt);
 };
 
 
