@@ -102,15 +102,58 @@
 
         if (checkStage == "outer iteration")
         {
+            // The likely cause: the melt/air contrast only where there is
+            // air; else the viscosity contrast within the melt (a
+            // shear-thinning law with a high etaMax, the solid blend)
+            const scalar airMax = gMax(alpha2.primitiveField());
+            const scalarField& muNow = mixture.mu().primitiveField();
+            const scalarField& a1 = alpha1.primitiveField();
+            scalar muMeltMin = GREAT, muMeltMax = 0;
+            forAll(muNow, celli)
+            {
+                if (a1[celli] > 0.5)
+                {
+                    muMeltMin = min(muMeltMin, muNow[celli]);
+                    muMeltMax = max(muMeltMax, muNow[celli]);
+                }
+            }
+            reduce(muMeltMin, minOp<scalar>());
+            reduce(muMeltMax, maxOp<scalar>());
+
             FatalError
-                << "The pressure-velocity (outer) iterations diverged"
-                << " within the time step: the melt/air viscosity contrast"
-                << " is too large for the segregated coupling at this melt"
-                << " viscosity; raise the air viscosity floor (entry"
-                << " viscosityRatioMin of the air dictionary in "
-                << squeezeFlowProperties.objectPath() << ", now "
-                << mixture.air().viscosityRatioMin() << ") or lower maxCo."
-                << nl;
+                << "The pressure-velocity (outer) iterations ("
+                << coupling << " coupling) diverged within the time step"
+                << " (melt viscosity " << muMeltMin << " to " << muMeltMax
+                << " Pa s, largest air fraction " << airMax << "): ";
+            if (airMax > 0.01)
+            {
+                FatalError
+                    << "the melt/air viscosity contrast is too large for"
+                    << " this coupling at this melt viscosity; raise the air"
+                    << " viscosity floor (entry viscosityRatioMin of the air"
+                    << " dictionary in " << squeezeFlowProperties.objectPath()
+                    << ", now " << mixture.air().viscosityRatioMin() << ")";
+            }
+            else
+            {
+                FatalError
+                    << "there is no air, so the cause is the viscosity"
+                    << " contrast within the melt (a shear-thinning law with"
+                    << " a high etaMax, or etaSolid) or a time step too large"
+                    << " for the outer iterations; lower etaMax of the card"
+                    << " or the time step (maxCo, maxGapFraction)";
+            }
+            if (coupling == "segregated")
+            {
+                FatalError
+                    << ", or set coupling coupled (system/fvSolution PIMPLE,"
+                    << " serial)";
+            }
+            else
+            {
+                FatalError << ", or lower maxCo";
+            }
+            FatalError << "." << nl;
         }
 
         FatalError << exit(FatalError);

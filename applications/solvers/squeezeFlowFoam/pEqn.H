@@ -38,19 +38,7 @@
             (rAU - rAtU)*formFlow::reconstruct(fvc::snGrad(p)*mesh.magSf());
     }
 
-    const dimensionedScalar rDeltaT(1.0/runTime.deltaT());
-    const volScalarField divPhi(fvc::div(phi));
-
-    // The phase compressibilities (meltAirMixture): the melt's from its
-    // equation of state (none for an incompressible melt), the air's
-    const tmp<fvScalarMatrix> pEqnComp1
-    (
-        mixture.meltCompressibility(phi, divPhi, rDeltaT)
-    );
-    const tmp<fvScalarMatrix> pEqnComp2
-    (
-        mixture.airCompressibility(phi, divPhi, rDeltaT)
-    );
+    #include "compressibility.H"
 
     while (pimple.correctNonOrthogonal())
     {
@@ -70,7 +58,11 @@
           : pEqnComp2() + pEqnIncomp
         );
 
-        pEqn.solveIncrement(mesh.solver(p.select(pimple.finalInnerIter())));
+        pResidual = pEqn.solveIncrement
+        (
+            mesh.solver(p.select(pimple.finalInnerIter())),
+            pScale
+        ).initialResidual();
 
         if (pimple.finalNonOrthogonalIter())
         {

@@ -30,9 +30,14 @@ Description
     always reduces the true residual by relTol (or to tolerance).
 
     The residual reported to the outer-iteration control (PIMPLE
-    residualControl for p) is the largest increment relative to the
-    pressure range, max|dp|/(max p - min p): the fraction of the pressure
-    field the outer iteration would still change.
+    residualControl for p) is the largest increment relative to a
+    pressure scale of the flow, max|dp|/max(max p - min p, pScale): the
+    fraction of the pressure field the outer iteration would still
+    change.  pScale (squeezeFlowFoam: the viscous stress of the squeeze,
+    mu V/h) keeps the measure meaningful where the pressure is nearly
+    uniform (full slip, a power law of small n), whose range alone
+    (today's measure with pScale 0) is tiny and never lets the iterations
+    converge.
 
 SourceFiles
     pressureIncrementMatrix.H
@@ -72,8 +77,12 @@ public:
     // Member Functions
 
         //- Solve for the increment, add it to p, and report
-        //  max|dp|/(max p - min p) as the initial residual of p
-        solverPerformance solveIncrement(const dictionary& controls)
+        //  max|dp|/max(max p - min p, pScale) as the initial residual of p
+        solverPerformance solveIncrement
+        (
+            const dictionary& controls,
+            const scalar pScale = 0
+        )
         {
             volScalarField& p = const_cast<volScalarField&>(psi());
 
@@ -127,13 +136,13 @@ public:
                 gMax(p.primitiveField()) - gMin(p.primitiveField());
 
             const scalar change =
-                gMax(mag(dp)()) /max(range, VSMALL);
+                gMax(mag(dp)()) /max(max(range, pScale), VSMALL);
 
             Info<< perf.solverName() << ":  Solving for d" << p.name()
                 << ", Initial residual = " << perf.initialResidual()
                 << ", Final residual = " << perf.finalResidual()
                 << ", No Iterations " << perf.nIterations()
-                << "; max|dp|/range(p) = " << change << endl;
+                << "; max|dp|/max(range(p), pScale) = " << change << endl;
 
             solverPerformance report(perf);
             report.initialResidual() = change;

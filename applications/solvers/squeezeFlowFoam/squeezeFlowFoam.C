@@ -64,6 +64,7 @@ Description
 #include "coefficients.H"
 #include "materialTransport.H"
 #include "pressureIncrementMatrix.H"
+#include "coupledUpSolver.H"
 #include "IFstream.H"
 #include "progressEstimator.H"
 #include "muteInfo.H"
@@ -97,6 +98,7 @@ int main(int argc, char *argv[])
     #include "createTimeControls.H"
     #include "readTimeControls.H"
     #include "createFields.H"
+    #include "createCoupling.H"
     #include "CourantNo.H"
     #include "setInitialDeltaT.H"
 
@@ -152,11 +154,20 @@ int main(int argc, char *argv[])
                 ++nOuter;
 
                 #include "updateProperties.H"
-                #include "UEqn.H"
+                #include "pressureScale.H"
 
-                while (pimple.correct())
+                if (coupledUpPtr.valid())
                 {
-                    #include "pEqn.H"
+                    #include "UpEqn.H"
+                }
+                else
+                {
+                    #include "UEqn.H"
+
+                    while (pimple.correct())
+                    {
+                        #include "pEqn.H"
+                    }
                 }
             }
 
@@ -175,6 +186,17 @@ int main(int argc, char *argv[])
                 #include "crystallisationEqn.H"
                 #include "fibreEqn.H"
             }
+        }
+
+        // A step that ends at the outer-iteration cap unconverged says so
+        if (pTolerance > 0 && pResidual > pTolerance)
+        {
+            WarningInFunction
+                << "Step " << runTime.timeIndex() << " (t = "
+                << runTime.timeName() << " s) not converged in " << nOuter
+                << " outer iterations: max|dp|/max(range(p), pScale) = "
+                << pResidual << " above residualControl p tolerance "
+                << pTolerance << " (" << coupling << " coupling)" << endl;
         }
 
         thePress.updateForce(p, mixture.mu(), U);

@@ -1,0 +1,539 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "coupledUpSolver.H"
+#include "fvc.H"
+#include "reconstructFlux.H"
+#include "symmetryPlaneFvPatch.H"
+#include "symmetryFvPatch.H"
+#include "wedgeFvPatch.H"
+
+#include <vector>
+#include <Eigen/Sparse>
+#include <Eigen/SparseLU>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(coupledUpSolver, 0);
+}
+
+
+class Foam::coupledUpSolver::impl
+{
+public:
+
+    typedef Eigen::SparseMatrix<double, Eigen::ColMajor, int> matrix;
+
+    Eigen::SparseLU<matrix, Eigen::COLAMDOrdering<int>> lu;
+
+    //- Non-zeros of the analysed pattern (-1: none yet)
+    long nnz = -1;
+};
+
+
+namespace
+{
+
+// A face of a cell: internal (patchi -1, i the face) or the local face i of
+// a (non-empty) patch
+struct cellFace
+{
+    Foam::label patchi;
+    Foam::label i;
+};
+
+// How the velocity of a boundary face enters its flux
+enum class patchFlux { fixed, cell, none };
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::coupledUpSolver::coupledUpSolver
+(
+    const fvMesh& mesh,
+    const dictionary& dict
+)
+:
+    mesh_(mesh),
+    cmpts_(),
+    impl_(new impl)
+{
+    if (Pstream::parRun())
+    {
+        FatalIOErrorInFunction(dict)
+            << "coupling coupled (the block-coupled u-p solve, Eigen's"
+            << " sparse LU) is serial only; for a decomposed run set"
+            << " coupling segregated in " << dict.name() << exit(FatalIOError);
+    }
+
+    forAll(mesh.boundary(), patchi)
+    {
+        if (mesh.boundary()[patchi].coupled())
+        {
+            FatalIOErrorInFunction(dict)
+                << "coupling coupled: patch " << mesh.boundary()[patchi].name()
+                << " is coupled (" << mesh.boundary()[patchi].type()
+                << "), which the block solve does not assemble; set"
+                << " coupling segregated in " << dict.name()
+                << exit(FatalIOError);
+        }
+    }
+
+    const Vector<label>& solutionD = mesh.solutionD();
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (solutionD[d] == 1)
+        {
+            cmpts_.append(d);
+        }
+    }
+}
+
+
+Foam::coupledUpSolver::~coupledUpSolver()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
+(
+    const fvVectorMatrix& UEqn,
+    const fvScalarMatrix& compressibility,
+    volVectorField& U,
+    volScalarField& p
+)
+{
+    const fvMesh& mesh = mesh_;
+    const label nCells = mesh.nCells();
+    const label nU = cmpts_.size();
+    const label nb = nU + 1;
+    const label nInt = mesh.nInternalFaces();
+
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const surfaceVectorField& Sf = mesh.Sf();
+    const surfaceScalarField& magSf = mesh.magSf();
+    const surfaceScalarField& w = mesh.weights();
+    const surfaceScalarField& dc = mesh.nonOrthDeltaCoeffs();
+
+    const auto iU = [nb](label celli, label k) { return celli*nb + k; };
+    const auto iP = [nb, nU](label celli) { return celli*nb + nU; };
+
+    // The momentum diagonal A (per volume) and its face interpolate, the
+    // face normals over A_f, the inverse of reconstruct's sum n Sf
+    const volScalarField AU(UEqn.A());
+    const surfaceScalarField Af(fvc::interpolate(AU));
+    const surfaceVectorField SfHat(Sf/magSf);
+    const surfaceVectorField g(SfHat/Af);
+    const volTensorField invT(inv(fvc::surfaceSum(SfHat*Sf)));
+
+    // snGrad(p) |Sf| on a face: implicit dc (pN - pP) (patches: the
+    // condition's gradient coefficients), the non-orthogonal correction
+    // from the current p
+    const surfaceScalarField snGradp(fvc::snGrad(p));
+    scalarField corr(nInt, Zero);
+    forAll(corr, facei)
+    {
+        corr[facei] =
+            magSf[facei]
+           *(snGradp[facei] - dc[facei]*(p[nei[facei]] - p[own[facei]]));
+    }
+
+    PtrList<scalarField> gIC(mesh.boundary().size());
+    PtrList<scalarField> gBC(mesh.boundary().size());
+    forAll(mesh.boundary(), patchi)
+    {
+        gIC.set
+        (
+            patchi,
+            new scalarField(p.boundaryField()[patchi].gradientInternalCoeffs())
+        );
+        gBC.set
+        (
+            patchi,
+            new scalarField(p.boundaryField()[patchi].gradientBoundaryCoeffs())
+        );
+    }
+
+    // The faces of each cell (the patches' faces of an empty patch are
+    // not finite-volume faces)
+    List<List<cellFace>> faces(nCells);
+    {
+        const cellList& cells = mesh.cells();
+        const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+        forAll(cells, celli)
+        {
+            const cell& c = cells[celli];
+            List<cellFace>& cf = faces[celli];
+            cf.setSize(c.size());
+            label n = 0;
+            for (const label facei : c)
+            {
+                if (facei < nInt)
+                {
+                    cf[n++] = cellFace{-1, facei};
+                }
+                else
+                {
+                    const label patchi = pbm.whichPatch(facei);
+                    if (mesh.boundary()[patchi].size())
+                    {
+                        cf[n++] =
+                            cellFace{patchi, facei - pbm[patchi].start()};
+                    }
+                }
+            }
+            cf.setSize(n);
+        }
+    }
+
+    std::vector<Eigen::Triplet<double>> T;
+    T.reserve(size_t(nCells)*size_t(nb)*60);
+    Eigen::VectorXd rhs(Eigen::VectorXd::Zero(nCells*nb));
+
+    // c snGrad(p)|Sf| of face f into row
+    const auto addS = [&](label row, const cellFace& f, scalar c)
+    {
+        if (f.patchi < 0)
+        {
+            const scalar a = c*magSf[f.i]*dc[f.i];
+            T.emplace_back(row, iP(nei[f.i]), a);
+            T.emplace_back(row, iP(own[f.i]), -a);
+            rhs[row] -= c*corr[f.i];
+        }
+        else
+        {
+            const label celli = mesh.boundary()[f.patchi].faceCells()[f.i];
+            const scalar a = c*magSf.boundaryField()[f.patchi][f.i];
+            T.emplace_back(row, iP(celli), a*gIC[f.patchi][f.i]);
+            rhs[row] -= a*gBC[f.patchi][f.i];
+        }
+    };
+
+    const auto gOf = [&](const cellFace& f) -> const vector&
+    {
+        return f.patchi < 0 ? g[f.i] : g.boundaryField()[f.patchi][f.i];
+    };
+
+    // v . Gp_X into row, Gp = invT & sum_f g_f snGrad(p)_f |Sf|
+    const auto addGp = [&](label row, label X, const vector& v)
+    {
+        const vector vT(v & invT[X]);
+        for (const cellFace& f : faces[X])
+        {
+            addS(row, f, vT & gOf(f));
+        }
+    };
+
+    // Momentum rows: the matrix with its boundary coefficients, and the
+    // pressure force D_P Gp_P
+    const scalarField& diag = UEqn.diag();
+    const scalarField& upper = UEqn.upper();
+    const scalarField& lower = UEqn.hasLower() ? UEqn.lower() : UEqn.upper();
+    const vectorField& source = UEqn.source();
+    const scalarField& V = mesh.V();
+
+    forAll(cmpts_, k)
+    {
+        const direction d = cmpts_[k];
+
+        scalarField D(diag);
+        scalarField b(source.component(d));
+
+        forAll(mesh.boundary(), patchi)
+        {
+            const labelUList& fc = mesh.boundary()[patchi].faceCells();
+            const vectorField& ic = UEqn.internalCoeffs()[patchi];
+            const vectorField& bc = UEqn.boundaryCoeffs()[patchi];
+            forAll(fc, i)
+            {
+                D[fc[i]] += ic[i][d];
+                b[fc[i]] += bc[i][d];
+            }
+        }
+
+        for (label celli = 0; celli < nCells; ++celli)
+        {
+            T.emplace_back(iU(celli, k), iU(celli, k), D[celli]);
+            rhs[iU(celli, k)] += b[celli];
+
+            vector e(Zero);
+            e[d] = AU[celli]*V[celli];
+            addGp(iU(celli, k), celli, e);
+        }
+
+        for (label facei = 0; facei < nInt; ++facei)
+        {
+            T.emplace_back(iU(own[facei], k), iU(nei[facei], k), upper[facei]);
+            T.emplace_back(iU(nei[facei], k), iU(own[facei], k), lower[facei]);
+        }
+    }
+
+    // Continuity rows: sum_f phi_f + compressibility = 0.  The velocity of
+    // a boundary face, as constrainHbyA and the constraint patches give
+    // it to the segregated flux: fixed (U_b, walls), none (symmetry: the
+    // tangential part of the cell's), the cell's (assignable: vents),
+    // rotated by the wedge's faceT
+    const auto fluxKind = [&](label patchi, const fvPatchVectorField& Ub)
+    {
+        const fvPatch& pp = mesh.boundary()[patchi];
+        if (isA<symmetryPlaneFvPatch>(pp) || isA<symmetryFvPatch>(pp))
+        {
+            return patchFlux::none;
+        }
+        return Ub.assignable() ? patchFlux::cell : patchFlux::fixed;
+    };
+    // (T & x) . Sf = x . (Sf & T)
+    const auto faceSf = [&](label patchi, label i, const vector& Sfi)
+    {
+        const fvPatch& pp = mesh.boundary()[patchi];
+        if (isA<wedgeFvPatch>(pp))
+        {
+            return vector(Sfi & refCast<const wedgeFvPatch>(pp).faceT());
+        }
+        return Sfi;
+    };
+
+    const auto addUdot = [&](label row, label X, const vector& v)
+    {
+        forAll(cmpts_, k)
+        {
+            T.emplace_back(row, iU(X, k), v[cmpts_[k]]);
+        }
+    };
+
+    for (label facei = 0; facei < nInt; ++facei)
+    {
+        const label P = own[facei];
+        const label N = nei[facei];
+        const cellFace f{-1, facei};
+
+        const vector vP(w[facei]*Sf[facei]);
+        const vector vN((1 - w[facei])*Sf[facei]);
+
+        addUdot(iP(P), P, vP);
+        addUdot(iP(P), N, vN);
+        addUdot(iP(N), P, -vP);
+        addUdot(iP(N), N, -vN);
+
+        addGp(iP(P), P, vP);
+        addGp(iP(P), N, vN);
+        addGp(iP(N), P, -vP);
+        addGp(iP(N), N, -vN);
+
+        addS(iP(P), f, -1/Af[facei]);
+        addS(iP(N), f, 1/Af[facei]);
+    }
+
+    forAll(mesh.boundary(), patchi)
+    {
+        const labelUList& fc = mesh.boundary()[patchi].faceCells();
+        const vectorField& Sfb = Sf.boundaryField()[patchi];
+        const fvPatchVectorField& Ub = U.boundaryField()[patchi];
+        const scalarField& Afb = Af.boundaryField()[patchi];
+
+        const patchFlux kind = fluxKind(patchi, Ub);
+        if (kind == patchFlux::none)
+        {
+            continue;
+        }
+
+        forAll(fc, i)
+        {
+            const label P = fc[i];
+            if (kind == patchFlux::fixed)
+            {
+                rhs[iP(P)] -= Ub[i] & Sfb[i];
+            }
+            else
+            {
+                const vector v(faceSf(patchi, i, Sfb[i]));
+                addUdot(iP(P), P, v);
+                addGp(iP(P), P, v);
+            }
+            addS(iP(P), cellFace{patchi, i}, -1/Afb[i]);
+        }
+    }
+
+    {
+        const scalarField& cd = compressibility.diag();
+        const scalarField& cs = compressibility.source();
+        for (label celli = 0; celli < nCells; ++celli)
+        {
+            T.emplace_back(iP(celli), iP(celli), cd[celli]);
+            rhs[iP(celli)] += cs[celli];
+        }
+        if (compressibility.hasUpper())
+        {
+            const scalarField& cu = compressibility.upper();
+            const scalarField& cl =
+                compressibility.hasLower()
+              ? compressibility.lower()
+              : compressibility.upper();
+            for (label facei = 0; facei < nInt; ++facei)
+            {
+                T.emplace_back(iP(own[facei]), iP(nei[facei]), cu[facei]);
+                T.emplace_back(iP(nei[facei]), iP(own[facei]), cl[facei]);
+            }
+        }
+    }
+
+    // Assemble, equilibrate the rows (momentum rows scale with mu V/dx^2,
+    // continuity rows with |Sf|), factorise, solve
+    const label n = nCells*nb;
+    impl::matrix A(n, n);
+    A.setFromTriplets(T.begin(), T.end());
+    T.clear();
+    T.shrink_to_fit();
+    A.makeCompressed();
+
+    Eigen::VectorXd rowScale(Eigen::VectorXd::Zero(n));
+    for (int j = 0; j < A.outerSize(); ++j)
+    {
+        for (impl::matrix::InnerIterator it(A, j); it; ++it)
+        {
+            rowScale[it.row()] = std::max(rowScale[it.row()], std::abs(it.value()));
+        }
+    }
+    for (label i = 0; i < n; ++i)
+    {
+        rowScale[i] = rowScale[i] > 0 ? 1/rowScale[i] : 1;
+    }
+    A = rowScale.asDiagonal()*A;
+    rhs = rowScale.asDiagonal()*rhs;
+    A.makeCompressed();
+
+    if (impl_->nnz != A.nonZeros())
+    {
+        impl_->lu.analyzePattern(A);
+        impl_->nnz = A.nonZeros();
+    }
+    impl_->lu.factorize(A);
+    if (impl_->lu.info() != Eigen::Success)
+    {
+        FatalErrorInFunction
+            << "The block-coupled u-p matrix (" << n << " unknowns) is"
+            << " singular: " << impl_->lu.lastErrorMessage().c_str()
+            << exit(FatalError);
+    }
+    Eigen::VectorXd x(impl_->lu.solve(rhs));
+
+    // One step of iterative refinement (round-off of the pivots at a
+    // melt/air contrast of 1e4 and more)
+    const Eigen::VectorXd r(rhs - A*x);
+    x += impl_->lu.solve(r);
+
+    if (debug)
+    {
+        Info<< "coupledUpSolver: " << n << " unknowns, " << A.nonZeros()
+            << " non-zeros, relative residual "
+            << (rhs - A*x).norm()/max(rhs.norm(), VSMALL) << endl;
+    }
+
+    // The solution into the fields
+    for (label celli = 0; celli < nCells; ++celli)
+    {
+        forAll(cmpts_, k)
+        {
+            U[celli][cmpts_[k]] = x[iU(celli, k)];
+        }
+        p[celli] = x[iP(celli)];
+    }
+    U.correctBoundaryConditions();
+    p.correctBoundaryConditions();
+
+    // The face flux of the continuity equation just solved
+    tmp<surfaceScalarField> tphi
+    (
+        new surfaceScalarField
+        (
+            IOobject("phiCoupled", mesh.time().timeName(), mesh),
+            mesh,
+            dimensionedScalar(dimVolume/dimTime, Zero)
+        )
+    );
+    surfaceScalarField& phi = tphi.ref();
+
+    surfaceScalarField s
+    (
+        IOobject("snGradMagSf", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedScalar(p.dimensions()*dimArea/dimLength, Zero)
+    );
+    for (label facei = 0; facei < nInt; ++facei)
+    {
+        s[facei] =
+            magSf[facei]*dc[facei]*(p[nei[facei]] - p[own[facei]])
+          + corr[facei];
+    }
+    forAll(mesh.boundary(), patchi)
+    {
+        const labelUList& fc = mesh.boundary()[patchi].faceCells();
+        scalarField& sb = s.boundaryFieldRef()[patchi];
+        forAll(fc, i)
+        {
+            sb[i] =
+                magSf.boundaryField()[patchi][i]
+               *(gIC[patchi][i]*p[fc[i]] + gBC[patchi][i]);
+        }
+    }
+
+    const volVectorField Gp(formFlow::reconstruct(s/Af));
+
+    for (label facei = 0; facei < nInt; ++facei)
+    {
+        const label P = own[facei];
+        const label N = nei[facei];
+        phi[facei] =
+            (
+                w[facei]*(U[P] + Gp[P]) + (1 - w[facei])*(U[N] + Gp[N])
+            ) & Sf[facei];
+        phi[facei] -= s[facei]/Af[facei];
+    }
+    forAll(mesh.boundary(), patchi)
+    {
+        const labelUList& fc = mesh.boundary()[patchi].faceCells();
+        const vectorField& Sfb = Sf.boundaryField()[patchi];
+        const fvPatchVectorField& Ub = U.boundaryField()[patchi];
+        scalarField& phib = phi.boundaryFieldRef()[patchi];
+        const patchFlux kind = fluxKind(patchi, Ub);
+        if (kind == patchFlux::none)
+        {
+            phib = 0;
+            continue;
+        }
+        forAll(fc, i)
+        {
+            phib[i] =
+                kind == patchFlux::fixed
+              ? (Ub[i] & Sfb[i])
+              : ((U[fc[i]] + Gp[fc[i]]) & faceSf(patchi, i, Sfb[i]));
+            phib[i] -=
+                s.boundaryField()[patchi][i]/Af.boundaryField()[patchi][i];
+        }
+    }
+
+    return tphi;
+}
+
+
+// ************************************************************************* //

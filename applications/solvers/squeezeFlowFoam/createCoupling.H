@@ -1,0 +1,36 @@
+// The pressure-velocity coupling of the outer iterations, system/fvSolution
+// PIMPLE coupling: segregated (default: the under-relaxed SIMPLE-type loop
+// of UEqn.H and pEqn.H) or coupled (one block solve of U and p per outer
+// iteration, coupledUpSolver; serial; the relaxation factors are not used)
+const word coupling
+(
+    pimple.dict().getOrDefault<word>("coupling", "segregated")
+);
+if (coupling != "segregated" && coupling != "coupled")
+{
+    FatalIOErrorInFunction(pimple.dict())
+        << "Unknown coupling " << coupling << " in " << pimple.dict().name()
+        << "; valid: segregated, coupled" << exit(FatalIOError);
+}
+Info<< "Pressure-velocity coupling " << coupling << nl << endl;
+
+autoPtr<coupledUpSolver> coupledUpPtr;
+if (coupling == "coupled")
+{
+    coupledUpPtr.reset(new coupledUpSolver(mesh, pimple.dict()));
+}
+const auto coupledUp = [&]() -> coupledUpSolver& { return coupledUpPtr(); };
+
+// The tolerance of residualControl p (none: no convergence warning)
+scalar pTolerance = -1;
+if (pimple.dict().isDict("residualControl"))
+{
+    const dictionary& rc = pimple.dict().subDict("residualControl");
+    if (rc.isDict(p.name()))
+    {
+        pTolerance = rc.subDict(p.name()).get<scalar>("tolerance");
+    }
+}
+
+// The convergence measure of the last outer iteration
+scalar pResidual = GREAT;
