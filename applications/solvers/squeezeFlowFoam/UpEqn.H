@@ -15,7 +15,48 @@
         pEqnComp += pEqnComp1();
     }
 
-    phi = coupledUp().solve(UEqn, pEqnComp, U, p);
+    // The phases' beta_i = alpha_i/rho_i and rho_i of the convective part
+    // of the compressibilities (linearised in the block solve); the air's
+    // beta from its matrix's implicit part, alpha2c psi2/rho2 V/dt (Euler),
+    // which holds the share of the air that is compressible
+    List<Tuple2<tmp<volScalarField>, tmp<volScalarField>>> phases;
+    {
+        tmp<volScalarField> tbeta2
+        (
+            volScalarField::New
+            (
+                "beta.air",
+                mesh,
+                dimensionedScalar(dimVolume/dimMass, Zero)
+            )
+        );
+        tbeta2.ref().primitiveFieldRef() =
+            pEqnComp2().diag()
+           /(mesh.V().field()*mixture.psi2().primitiveField()*rDeltaT.value());
+        phases.append
+        (
+            Tuple2<tmp<volScalarField>, tmp<volScalarField>>
+            (
+                tbeta2, tmp<volScalarField>(mixture.rho2())
+            )
+        );
+    }
+    if (pEqnComp1.valid())
+    {
+        phases.append
+        (
+            Tuple2<tmp<volScalarField>, tmp<volScalarField>>
+            (
+                alpha1/mixture.rho1(), tmp<volScalarField>(mixture.rho1())
+            )
+        );
+    }
+
+    phi = coupledUp().solve
+    (
+        UEqn, pEqnComp, phases, phi, tmp<surfaceScalarField>(muf), U, p,
+        pimple.firstIter() || !reuseFactors
+    );
 
     // The convergence measure of the segregated loop
     // (pressureIncrementMatrix.H): the largest change of p relative to

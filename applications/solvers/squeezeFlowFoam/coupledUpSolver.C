@@ -21,6 +21,7 @@ License
 #include "symmetryPlaneFvPatch.H"
 #include "symmetryFvPatch.H"
 #include "wedgeFvPatch.H"
+#include "Tuple2.H"
 
 #include <vector>
 #include <Eigen/Sparse>
@@ -44,6 +45,9 @@ public:
 
     //- Non-zeros of the analysed pattern (-1: none yet)
     long nnz = -1;
+
+    //- The row scaling of the factorised matrix
+    Eigen::VectorXd rowScale;
 };
 
 
@@ -118,8 +122,12 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
 (
     const fvVectorMatrix& UEqn,
     const fvScalarMatrix& compressibility,
+    const List<Tuple2<tmp<volScalarField>, tmp<volScalarField>>>& phases,
+    const surfaceScalarField& phiRel,
+    const tmp<surfaceScalarField>& muf,
     volVectorField& U,
-    volScalarField& p
+    volScalarField& p,
+    const bool refactorise
 )
 {
     const fvMesh& mesh = mesh_;
@@ -210,22 +218,53 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
     T.reserve(size_t(nCells)*size_t(nb)*60);
     Eigen::VectorXd rhs(Eigen::VectorXd::Zero(nCells*nb));
 
+    // The current iterate, for the linearised (deferred-correction) terms
+    Eigen::VectorXd x0(nCells*nb);
+    for (label celli = 0; celli < nCells; ++celli)
+    {
+        forAll(cmpts_, k)
+        {
+            x0[iU(celli, k)] = U[celli][cmpts_[k]];
+        }
+        x0[iP(celli)] = p[celli];
+    }
+
+    // A coefficient of the system; in deferred mode (a linearised term
+    // J x on the left, J x0 on the right) its product with x0 also goes
+    // to the right-hand side and constant parts are dropped
+    bool deferred = false;
+    const auto emit = [&](label row, label col, scalar v)
+    {
+        T.emplace_back(row, col, v);
+        if (deferred)
+        {
+            rhs[row] += v*x0[col];
+        }
+    };
+    const auto addConst = [&](label row, scalar c)
+    {
+        if (!deferred)
+        {
+            rhs[row] -= c;
+        }
+    };
+
     // c snGrad(p)|Sf| of face f into row
     const auto addS = [&](label row, const cellFace& f, scalar c)
     {
         if (f.patchi < 0)
         {
             const scalar a = c*magSf[f.i]*dc[f.i];
-            T.emplace_back(row, iP(nei[f.i]), a);
-            T.emplace_back(row, iP(own[f.i]), -a);
-            rhs[row] -= c*corr[f.i];
+            emit(row, iP(nei[f.i]), a);
+            emit(row, iP(own[f.i]), -a);
+            addConst(row, c*corr[f.i]);
         }
         else
         {
             const label celli = mesh.boundary()[f.patchi].faceCells()[f.i];
             const scalar a = c*magSf.boundaryField()[f.patchi][f.i];
-            T.emplace_back(row, iP(celli), a*gIC[f.patchi][f.i]);
-            rhs[row] -= a*gBC[f.patchi][f.i];
+            emit(row, iP(celli), a*gIC[f.patchi][f.i]);
+            addConst(row, a*gBC[f.patchi][f.i]);
         }
     };
 
@@ -288,6 +327,133 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
         }
     }
 
+    // The transpose part of the stress, explicit in UEqn.H
+    //     -div(muf (Sf & interpolate(dev2(grad(U)^T)))),
+    // linearised: its Jacobian J (Gauss gradient from the linear face
+    // values of U, the patches' value coefficients) on both sides,
+    //     (M - J) U = b - J U_old,
+    // so that the converged equations are those of UEqn.H.  At a melt
+    // front (viscosity ratio 1e4) the lagged term alone needs tens of
+    // outer iterations.  At a patch the face value of the gradient is
+    // taken as the cell's (J only: the explicit term is exact)
+    if (muf.valid())
+    {
+        const surfaceScalarField& mu = muf();
+
+        PtrList<vectorField> vIC(mesh.boundary().size());
+        forAll(mesh.boundary(), patchi)
+        {
+            vIC.set
+            (
+                patchi,
+                new vectorField
+                (
+                    U.boundaryField()[patchi].valueInternalCoeffs
+                    (
+                        w.boundaryField()[patchi]
+                    )
+                )
+            );
+        }
+
+        const auto addTranspose = [&]
+        (
+            const vector& S,        // Sf of the face of the stress
+            scalar muS,             // its viscosity
+            const FixedList<label, 2>& rows,
+            const FixedList<scalar, 2>& signs,
+            label nRows,
+            const FixedList<label, 2>& Xs,
+            const FixedList<scalar, 2>& wXs,
+            label nX
+        )
+        {
+            for (label x = 0; x < nX; ++x)
+            {
+                const label X = Xs[x];
+                const scalar cX = muS*wXs[x]/V[X];
+                for (const cellFace& f2 : faces[X])
+                {
+                    FixedList<label, 2> Ys;
+                    FixedList<vector, 2> wYs;
+                    label nY = 0;
+                    vector S2;
+                    scalar s2 = 1;
+                    if (f2.patchi < 0)
+                    {
+                        S2 = Sf[f2.i];
+                        s2 = own[f2.i] == X ? 1 : -1;
+                        Ys[0] = own[f2.i];
+                        wYs[0] = w[f2.i]*vector::one;
+                        Ys[1] = nei[f2.i];
+                        wYs[1] = (1 - w[f2.i])*vector::one;
+                        nY = 2;
+                    }
+                    else
+                    {
+                        S2 = Sf.boundaryField()[f2.patchi][f2.i];
+                        Ys[0] = X;
+                        wYs[0] = vIC[f2.patchi][f2.i];
+                        nY = 1;
+                    }
+
+                    for (label y = 0; y < nY; ++y)
+                    {
+                        const label Y = Ys[y];
+                        forAll(cmpts_, ka)
+                        {
+                            const direction a = cmpts_[ka];
+                            forAll(cmpts_, kj)
+                            {
+                                const direction j = cmpts_[kj];
+                                const scalar C =
+                                    cX*s2*wYs[y][j]
+                                   *(S2[a]*S[j] - (2.0/3.0)*S[a]*S2[j]);
+                                if (C == 0)
+                                {
+                                    continue;
+                                }
+                                for (label r = 0; r < nRows; ++r)
+                                {
+                                    const scalar v = -signs[r]*C;
+                                    T.emplace_back
+                                    (
+                                        iU(rows[r], ka), iU(Y, kj), v
+                                    );
+                                    rhs[iU(rows[r], ka)] += v*U[Y][j];
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        };
+
+        for (label facei = 0; facei < nInt; ++facei)
+        {
+            addTranspose
+            (
+                Sf[facei], mu[facei],
+                {own[facei], nei[facei]}, {1, -1}, 2,
+                {own[facei], nei[facei]}, {w[facei], 1 - w[facei]}, 2
+            );
+        }
+        forAll(mesh.boundary(), patchi)
+        {
+            const labelUList& fc = mesh.boundary()[patchi].faceCells();
+            forAll(fc, i)
+            {
+                addTranspose
+                (
+                    Sf.boundaryField()[patchi][i],
+                    mu.boundaryField()[patchi][i],
+                    {fc[i], fc[i]}, {1, 0}, 1,
+                    {fc[i], fc[i]}, {1, 0}, 1
+                );
+            }
+        }
+    }
+
     // Continuity rows: sum_f phi_f + compressibility = 0.  The velocity of
     // a boundary face, as constrainHbyA and the constraint patches give
     // it to the segregated flux: fixed (U_b, walls), none (symmetry: the
@@ -317,62 +483,106 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
     {
         forAll(cmpts_, k)
         {
-            T.emplace_back(row, iU(X, k), v[cmpts_[k]]);
+            emit(row, iU(X, k), v[cmpts_[k]]);
         }
+    };
+
+    // c phi_f into row, phi_f the (absolute) flux of face f
+    const auto addFlux = [&](label row, const cellFace& f, scalar c)
+    {
+        if (f.patchi < 0)
+        {
+            const label facei = f.i;
+            const vector vP(c*w[facei]*Sf[facei]);
+            const vector vN(c*(1 - w[facei])*Sf[facei]);
+            addUdot(row, own[facei], vP);
+            addUdot(row, nei[facei], vN);
+            addGp(row, own[facei], vP);
+            addGp(row, nei[facei], vN);
+            addS(row, f, -c/Af[facei]);
+            return;
+        }
+
+        const label patchi = f.patchi;
+        const label i = f.i;
+        const fvPatchVectorField& Ub = U.boundaryField()[patchi];
+        const patchFlux kind = fluxKind(patchi, Ub);
+        if (kind == patchFlux::none)
+        {
+            return;
+        }
+        const vector& Sfi = Sf.boundaryField()[patchi][i];
+        const label P = mesh.boundary()[patchi].faceCells()[i];
+        if (kind == patchFlux::fixed)
+        {
+            addConst(row, c*(Ub[i] & Sfi));
+        }
+        else
+        {
+            const vector v(c*faceSf(patchi, i, Sfi));
+            addUdot(row, P, v);
+            addGp(row, P, v);
+        }
+        addS(row, f, -c/Af.boundaryField()[patchi][i]);
     };
 
     for (label facei = 0; facei < nInt; ++facei)
     {
-        const label P = own[facei];
-        const label N = nei[facei];
-        const cellFace f{-1, facei};
-
-        const vector vP(w[facei]*Sf[facei]);
-        const vector vN((1 - w[facei])*Sf[facei]);
-
-        addUdot(iP(P), P, vP);
-        addUdot(iP(P), N, vN);
-        addUdot(iP(N), P, -vP);
-        addUdot(iP(N), N, -vN);
-
-        addGp(iP(P), P, vP);
-        addGp(iP(P), N, vN);
-        addGp(iP(N), P, -vP);
-        addGp(iP(N), N, -vN);
-
-        addS(iP(P), f, -1/Af[facei]);
-        addS(iP(N), f, 1/Af[facei]);
+        addFlux(iP(own[facei]), cellFace{-1, facei}, 1);
+        addFlux(iP(nei[facei]), cellFace{-1, facei}, -1);
     }
-
     forAll(mesh.boundary(), patchi)
     {
         const labelUList& fc = mesh.boundary()[patchi].faceCells();
-        const vectorField& Sfb = Sf.boundaryField()[patchi];
-        const fvPatchVectorField& Ub = U.boundaryField()[patchi];
-        const scalarField& Afb = Af.boundaryField()[patchi];
-
-        const patchFlux kind = fluxKind(patchi, Ub);
-        if (kind == patchFlux::none)
-        {
-            continue;
-        }
-
         forAll(fc, i)
         {
-            const label P = fc[i];
-            if (kind == patchFlux::fixed)
-            {
-                rhs[iP(P)] -= Ub[i] & Sfb[i];
-            }
-            else
-            {
-                const vector v(faceSf(patchi, i, Sfb[i]));
-                addUdot(iP(P), P, v);
-                addGp(iP(P), P, v);
-            }
-            addS(iP(P), cellFace{patchi, i}, -1/Afb[i]);
+            addFlux(iP(fc[i]), cellFace{patchi, i}, 1);
         }
     }
+
+    // The convective part of each phase's D rho_i/Dt in the
+    // compressibilities, beta_i (div(phi, rho_i) - rho_i div(phi)) with
+    // beta_i = alpha_i/rho_i, upwind rho_i (meltAirMixture): explicit in
+    // the lagged flux there, linearised here in the flux (upwind side
+    // from the lagged flux) as a deferred correction.  Across a melt
+    // front rho_air follows the melt pressure, ten times the ambient: the
+    // lagged term alone drives the vent air unstable (nonIsothermal)
+    deferred = true;
+    forAll(phases, phasei)
+    {
+        const volScalarField& beta = phases[phasei].first();
+        const volScalarField& rho = phases[phasei].second();
+
+        for (label facei = 0; facei < nInt; ++facei)
+        {
+            const label P = own[facei];
+            const label N = nei[facei];
+            const scalar rhoUp = phiRel[facei] >= 0 ? rho[P] : rho[N];
+            const cellFace f{-1, facei};
+            if (beta[P]*(rhoUp - rho[P]) != 0)
+            {
+                addFlux(iP(P), f, beta[P]*(rhoUp - rho[P]));
+            }
+            if (beta[N]*(rhoUp - rho[N]) != 0)
+            {
+                addFlux(iP(N), f, -beta[N]*(rhoUp - rho[N]));
+            }
+        }
+        forAll(mesh.boundary(), patchi)
+        {
+            const labelUList& fc = mesh.boundary()[patchi].faceCells();
+            const scalarField& rhob = rho.boundaryField()[patchi];
+            forAll(fc, i)
+            {
+                const scalar c = beta[fc[i]]*(rhob[i] - rho[fc[i]]);
+                if (c != 0)
+                {
+                    addFlux(iP(fc[i]), cellFace{patchi, i}, c);
+                }
+            }
+        }
+    }
+    deferred = false;
 
     {
         const scalarField& cd = compressibility.diag();
@@ -397,8 +607,13 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
         }
     }
 
-    // Assemble, equilibrate the rows (momentum rows scale with mu V/dx^2,
-    // continuity rows with |Sf|), factorise, solve
+    // Assemble; with refactorise equilibrate the rows (momentum rows scale
+    // with mu V/dx^2, continuity rows with |Sf|) and factorise.  Without,
+    // the factors of an earlier outer iteration of the step precondition
+    // the new system: x = x0 + LU^-1 S (b - A x0), twice (exact with
+    // fresh factors, iterative refinement of the round-off; with older
+    // ones a stationary iteration whose rate is the change of A, which
+    // within a step is the viscosity, density and vent switches only)
     const label n = nCells*nb;
     impl::matrix A(n, n);
     A.setFromTriplets(T.begin(), T.end());
@@ -406,47 +621,53 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
     T.shrink_to_fit();
     A.makeCompressed();
 
-    Eigen::VectorXd rowScale(Eigen::VectorXd::Zero(n));
-    for (int j = 0; j < A.outerSize(); ++j)
+    if (refactorise || impl_->nnz < 0)
     {
-        for (impl::matrix::InnerIterator it(A, j); it; ++it)
+        Eigen::VectorXd& rowScale = impl_->rowScale;
+        rowScale = Eigen::VectorXd::Zero(n);
+        for (int j = 0; j < A.outerSize(); ++j)
         {
-            rowScale[it.row()] = std::max(rowScale[it.row()], std::abs(it.value()));
+            for (impl::matrix::InnerIterator it(A, j); it; ++it)
+            {
+                rowScale[it.row()] =
+                    std::max(rowScale[it.row()], std::abs(it.value()));
+            }
+        }
+        for (label i = 0; i < n; ++i)
+        {
+            rowScale[i] = rowScale[i] > 0 ? 1/rowScale[i] : 1;
+        }
+        impl::matrix SA(rowScale.asDiagonal()*A);
+        SA.makeCompressed();
+
+        if (impl_->nnz != SA.nonZeros())
+        {
+            impl_->lu.analyzePattern(SA);
+            impl_->nnz = SA.nonZeros();
+        }
+        impl_->lu.factorize(SA);
+        if (impl_->lu.info() != Eigen::Success)
+        {
+            FatalErrorInFunction
+                << "The block-coupled u-p matrix (" << n << " unknowns) is"
+                << " singular: " << impl_->lu.lastErrorMessage().c_str()
+                << exit(FatalError);
         }
     }
-    for (label i = 0; i < n; ++i)
-    {
-        rowScale[i] = rowScale[i] > 0 ? 1/rowScale[i] : 1;
-    }
-    A = rowScale.asDiagonal()*A;
-    rhs = rowScale.asDiagonal()*rhs;
-    A.makeCompressed();
 
-    if (impl_->nnz != A.nonZeros())
+    Eigen::VectorXd x(x0);
+    for (int sweep = 0; sweep < 2; ++sweep)
     {
-        impl_->lu.analyzePattern(A);
-        impl_->nnz = A.nonZeros();
+        const Eigen::VectorXd r(impl_->rowScale.asDiagonal()*(rhs - A*x));
+        x += impl_->lu.solve(r);
     }
-    impl_->lu.factorize(A);
-    if (impl_->lu.info() != Eigen::Success)
-    {
-        FatalErrorInFunction
-            << "The block-coupled u-p matrix (" << n << " unknowns) is"
-            << " singular: " << impl_->lu.lastErrorMessage().c_str()
-            << exit(FatalError);
-    }
-    Eigen::VectorXd x(impl_->lu.solve(rhs));
-
-    // One step of iterative refinement (round-off of the pivots at a
-    // melt/air contrast of 1e4 and more)
-    const Eigen::VectorXd r(rhs - A*x);
-    x += impl_->lu.solve(r);
 
     if (debug)
     {
         Info<< "coupledUpSolver: " << n << " unknowns, " << A.nonZeros()
             << " non-zeros, relative residual "
-            << (rhs - A*x).norm()/max(rhs.norm(), VSMALL) << endl;
+            << (rhs - A*x).norm()/max(rhs.norm(), VSMALL)
+            << (refactorise ? " (factorised)" : "") << endl;
     }
 
     // The solution into the fields

@@ -59,6 +59,7 @@ SourceFiles
 #include "fvMatrices.H"
 #include "volFields.H"
 #include "surfaceFields.H"
+#include "Tuple2.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -104,13 +105,24 @@ public:
 
         //- Solve the block system for U and p (cell values, boundary
         //  conditions corrected) and return the face flux phi of the
-        //  continuity equation (absolute)
+        //  continuity equation (absolute).  With the face viscosity muf
+        //  the explicit transpose part of the stress of UEqn is
+        //  linearised in the block matrix (its Jacobian on both sides);
+        //  phases (beta_i = alpha_i/rho_i, rho_i) and the lagged relative
+        //  flux phiRel linearise the convective part of the
+        //  compressibilities the same way.  Without refactorise the LU
+        //  factors of the last factorised system precondition this one
         tmp<surfaceScalarField> solve
         (
             const fvVectorMatrix& UEqn,
             const fvScalarMatrix& compressibility,
+            const List<Tuple2<tmp<volScalarField>, tmp<volScalarField>>>&
+                phases,
+            const surfaceScalarField& phiRel,
+            const tmp<surfaceScalarField>& muf,
             volVectorField& U,
-            volScalarField& p
+            volScalarField& p,
+            const bool refactorise = true
         );
 };
 

@@ -21,6 +21,14 @@ if (coupling == "coupled")
 }
 const auto coupledUp = [&]() -> coupledUpSolver& { return coupledUpPtr(); };
 
+// coupled: factorise the block matrix at the first outer iteration of a
+// step only, the later ones preconditioned by those factors (PIMPLE
+// reuseFactors, default yes)
+const bool reuseFactors
+(
+    pimple.dict().getOrDefault<Switch>("reuseFactors", true)
+);
+
 // The tolerance of residualControl p (none: no convergence warning)
 scalar pTolerance = -1;
 if (pimple.dict().isDict("residualControl"))

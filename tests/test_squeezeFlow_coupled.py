@@ -1,0 +1,95 @@
+"""squeezeFlowFoam's block-coupled pressure-velocity solve (issue 15):
+system/fvSolution PIMPLE coupling coupled (coupledUpSolver, Eigen sparse
+LU, serial) against the closed form of the Stefan film, its outer
+iterations, and the convergence control of both couplings.
+
+The film is tutorials/squeezeFlowFoam/stefanFilm (Newtonian, mu = 1e4 Pa s,
+L = 20 mm fixed, h from 2 mm): F/W = 8 mu V L^3/h^3 is exact for it (see
+test_squeezeFlow_stefanFilm.py).  Default tier, about 25 s in all.
+"""
+
+import re
+import shutil
+import statistics
+
+import numpy as np
+import pytest
+from foamlib import FoamFile
+
+from conftest import REPO, run_app
+from formflow.studies import load_dat  # noqa: E402
+
+TUTORIAL = REPO / "tutorials" / "squeezeFlowFoam" / "stefanFilm"
+MU, L = 1e4, 20e-3
+PROGRESS = re.compile(r"(?m)^Time = \S+  step (\d+)  outer (\d+)  ")
+
+
+def film(tmp_path, foam_env, name, coupling, endTime, nOuter=None):
+    case = tmp_path / name
+    shutil.copytree(TUTORIAL, case)
+    shutil.copytree(case / "0.orig", case / "0")
+    f = FoamFile(case / "system" / "fvSolution")
+    f[("PIMPLE", "coupling")] = coupling
+    if coupling == "coupled":
+        f[("PIMPLE", "nOuterCorrectors")] = 20
+        for key in ("p", "pFinal"):
+            f[("relaxationFactors", "fields", key)] = 1
+        for key in ("U", "UFinal"):
+            f[("relaxationFactors", "equations", key)] = 1
+    if nOuter is not None:
+        f[("PIMPLE", "nOuterCorrectors")] = nOuter
+    FoamFile(case / "system" / "controlDict")["endTime"] = endTime
+    run_app(foam_env, ["blockMesh"], case)
+    return case
+
+
+def test_coupled_film_closed_form(tmp_path, foam_env):
+    """The coupled solve to h = 1.8 mm: force within 1 % of the closed form
+    at every step (the band of the segregated loop's test, its measured
+    0.60 % plus 0.4 %; measured coupled: -0.09 % to -0.14 %), at most 5
+    outer iterations per step (median; measured 3) and every step
+    converged to the tutorial's residualControl (no warning)."""
+    case = film(tmp_path, foam_env, "coupled", "coupled", 0.2)
+    log = run_app(foam_env, ["squeezeFlowFoam"], case).stdout
+    assert "Pressure-velocity coupling coupled" in log
+    outer = [int(n) for _, n in PROGRESS.findall(log)]
+    assert len(outer) > 20, log[-2000:]
+    assert statistics.median(outer) <= 5, outer
+    assert "not converged" not in log
+    d = load_dat(case / "postProcessing" / "pressForce" / "0"
+                 / "pressForce.dat")
+    err = d["force"]/(8*MU*d["velocity"]*L**3/d["gap"]**3) - 1
+    assert np.all(np.abs(err) < 0.01), (err.min(), err.max())
+
+
+def test_unconverged_step_warns(tmp_path, foam_env):
+    """A step that ends at the outer-iteration cap says which step and
+    what residual (segregated, 3 outer iterations: far from 1e-6)."""
+    case = film(tmp_path, foam_env, "capped", "segregated", 3e-4, nOuter=3)
+    log = run_app(foam_env, ["squeezeFlowFoam"], case).stdout
+    m = re.search(r"Step 1 \(t = \S+ s\) not converged in 3 outer iterations:"
+                  r" max\|dp\|/max\(range\(p\), pScale\) = (\S+) above"
+                  r" residualControl p tolerance 1e-06", log)
+    assert m, log[-3000:]
+    assert float(m.group(1)) > 1e-6
+
+
+def test_unknown_coupling(tmp_path, foam_env):
+    case = film(tmp_path, foam_env, "typo", "couple", 3e-4)
+    proc = run_app(foam_env, ["squeezeFlowFoam"], case, check=False)
+    assert proc.returncode != 0
+    assert "Unknown coupling couple" in proc.stdout
+    assert "valid: segregated, coupled" in proc.stdout
+
+
+def test_coupled_parallel_stops(tmp_path, foam_env):
+    """The block solve is serial (Eigen): a decomposed run stops at once
+    naming the entry to change."""
+    case = film(tmp_path, foam_env, "parallel", "coupled", 3e-4)
+    FoamFile(case / "system" / "decomposeParDict")["numberOfSubdomains"] = 2
+    run_app(foam_env, ["decomposePar"], case)
+    proc = run_app(foam_env, ["mpirun", "-np", "2", "squeezeFlowFoam",
+                              "-parallel"], case, check=False)
+    assert proc.returncode != 0
+    assert "serial only" in proc.stdout
+    assert "coupling segregated" in proc.stdout
