@@ -15,41 +15,58 @@
         pEqnComp += pEqnComp1();
     }
 
+    // Newton for the factor 1/rho_i of (alpha_i/rho_i)(rho_i - rho_i^0)/dt:
+    // its derivative is alpha_i psi_i rho_i^0/(rho_i^2 dt), the matrices'
+    // implicit part alpha_i psi_i/(rho_i dt) times rho_i^0/rho_i.  The
+    // difference as a deferred correction (zero at convergence): the air
+    // of a cell the front passes doubles its pressure within a step, and
+    // the lagged factor alone halves the convergence rate there
+    {
+        const auto addNewton = [&]
+        (
+            const fvScalarMatrix& M,
+            const volScalarField& rho
+        )
+        {
+            const scalarField dd
+            (
+                M.diag()
+               *(rho.oldTime().primitiveField()/rho.primitiveField() - 1)
+            );
+            pEqnComp.diag() += dd;
+            pEqnComp.source() += dd*p.primitiveField();
+        };
+        addNewton(pEqnComp2(), mixture.rho2());
+        if (pEqnComp1.valid())
+        {
+            addNewton(pEqnComp1(), mixture.rho1());
+        }
+    }
+
     // The phases' beta_i = alpha_i/rho_i and rho_i of the convective part
     // of the compressibilities (linearised in the block solve); the air's
     // beta from its matrix's implicit part, alpha2c psi2/rho2 V/dt (Euler),
-    // which holds the share of the air that is compressible
-    List<Tuple2<tmp<volScalarField>, tmp<volScalarField>>> phases;
-    {
-        tmp<volScalarField> tbeta2
-        (
-            volScalarField::New
-            (
-                "beta.air",
-                mesh,
-                dimensionedScalar(dimVolume/dimMass, Zero)
-            )
-        );
-        tbeta2.ref().primitiveFieldRef() =
-            pEqnComp2().diag()
-           /(mesh.V().field()*mixture.psi2().primitiveField()*rDeltaT.value());
-        phases.append
-        (
-            Tuple2<tmp<volScalarField>, tmp<volScalarField>>
-            (
-                tbeta2, tmp<volScalarField>(mixture.rho2())
-            )
-        );
-    }
+    // which holds the share of the air that is compressible; psi_i
+    volScalarField beta2
+    (
+        IOobject("beta.air", runTime.timeName(), mesh),
+        mesh,
+        dimensionedScalar(dimVolume/dimMass, Zero)
+    );
+    beta2.primitiveFieldRef() =
+        pEqnComp2().diag()
+       /(mesh.V().field()*mixture.psi2().primitiveField()*rDeltaT.value());
+
+    List<coupledUpSolver::phase> phases
+    (
+        1, {&beta2, &mixture.rho2(), &mixture.psi2()}
+    );
+
+    autoPtr<volScalarField> beta1Ptr;
     if (pEqnComp1.valid())
     {
-        phases.append
-        (
-            Tuple2<tmp<volScalarField>, tmp<volScalarField>>
-            (
-                alpha1/mixture.rho1(), tmp<volScalarField>(mixture.rho1())
-            )
-        );
+        beta1Ptr.reset(new volScalarField("beta.melt", alpha1/mixture.rho1()));
+        phases.append({&beta1Ptr(), &mixture.rho1(), &mixture.psi1()});
     }
 
     phi = coupledUp().solve

@@ -122,7 +122,7 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
 (
     const fvVectorMatrix& UEqn,
     const fvScalarMatrix& compressibility,
-    const List<Tuple2<tmp<volScalarField>, tmp<volScalarField>>>& phases,
+    const List<phase>& phases,
     const surfaceScalarField& phiRel,
     const tmp<surfaceScalarField>& muf,
     volVectorField& U,
@@ -441,15 +441,69 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
         forAll(mesh.boundary(), patchi)
         {
             const labelUList& fc = mesh.boundary()[patchi].faceCells();
+            const vectorField gICU
+            (
+                U.boundaryField()[patchi].gradientInternalCoeffs()
+            );
             forAll(fc, i)
             {
-                addTranspose
-                (
-                    Sf.boundaryField()[patchi][i],
-                    mu.boundaryField()[patchi][i],
-                    {fc[i], fc[i]}, {1, 0}, 1,
-                    {fc[i], fc[i]}, {1, 0}, 1
-                );
+                const label P = fc[i];
+                const vector& S = Sf.boundaryField()[patchi][i];
+                const scalar muS = mu.boundaryField()[patchi][i];
+                addTranspose(S, muS, {P, P}, {1, 0}, 1, {P, P}, {1, 0}, 1);
+
+                // The patch value of grad(U) is the cell's with its normal
+                // derivative replaced by the condition's, G + n (snGrad U
+                // - n.G): in Sf & dev2(.^T) that adds
+                // (1/3) Sf (n.snGrad(U) - n.G.n)
+                const vector n(S/mag(S));
+                const auto add = [&](label Y, direction j, scalar C)
+                {
+                    forAll(cmpts_, ka)
+                    {
+                        const scalar v = -C*S[cmpts_[ka]]/3;
+                        if (v == 0)
+                        {
+                            continue;
+                        }
+                        const label kj = findIndex(cmpts_, label(j));
+                        T.emplace_back(iU(P, ka), iU(Y, kj), v);
+                        rhs[iU(P, ka)] += v*U[Y][j];
+                    }
+                };
+                forAll(cmpts_, kj)
+                {
+                    const direction j = cmpts_[kj];
+                    add(P, j, muS*n[j]*gICU[i][j]);
+                }
+                for (const cellFace& f2 : faces[P])
+                {
+                    if (f2.patchi < 0)
+                    {
+                        const scalar s2 = own[f2.i] == P ? 1 : -1;
+                        const scalar nS2 = s2*(n & Sf[f2.i])/V[P];
+                        forAll(cmpts_, kj)
+                        {
+                            const direction j = cmpts_[kj];
+                            add(own[f2.i], j, -muS*nS2*n[j]*w[f2.i]);
+                            add(nei[f2.i], j, -muS*nS2*n[j]*(1 - w[f2.i]));
+                        }
+                    }
+                    else
+                    {
+                        const scalar nS2 =
+                            (n & Sf.boundaryField()[f2.patchi][f2.i])/V[P];
+                        forAll(cmpts_, kj)
+                        {
+                            const direction j = cmpts_[kj];
+                            add
+                            (
+                                P, j,
+                               -muS*nS2*n[j]*vIC[f2.patchi][f2.i][j]
+                            );
+                        }
+                    }
+                }
             }
         }
     }
@@ -550,14 +604,16 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
     deferred = true;
     forAll(phases, phasei)
     {
-        const volScalarField& beta = phases[phasei].first();
-        const volScalarField& rho = phases[phasei].second();
+        const volScalarField& beta = *phases[phasei].beta;
+        const volScalarField& rho = *phases[phasei].rho;
+        const volScalarField& psi = *phases[phasei].psi;
 
         for (label facei = 0; facei < nInt; ++facei)
         {
             const label P = own[facei];
             const label N = nei[facei];
-            const scalar rhoUp = phiRel[facei] >= 0 ? rho[P] : rho[N];
+            const label Up = phiRel[facei] >= 0 ? P : N;
+            const scalar rhoUp = rho[Up];
             const cellFace f{-1, facei};
             if (beta[P]*(rhoUp - rho[P]) != 0)
             {
@@ -567,6 +623,20 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
             {
                 addFlux(iP(N), f, -beta[N]*(rhoUp - rho[N]));
             }
+
+            // ... and in p through rho (Newton): the downstream cell X of
+            // beta_X (rho_Up - rho_X) phi_X, beta_X = alpha_X/rho_X
+            const label X = Up == P ? N : P;
+            const scalar phiX = X == P ? phiRel[facei] : -phiRel[facei];
+            if (beta[X] != 0 && phiX != 0)
+            {
+                const scalar dUp = beta[X]*psi[Up]*phiX;
+                const scalar dX =
+                    -beta[X]*psi[X]*phiX*(rhoUp - rho[X])/rho[X]
+                  - beta[X]*psi[X]*phiX;
+                emit(iP(X), iP(Up), dUp);
+                emit(iP(X), iP(X), dX);
+            }
         }
         forAll(mesh.boundary(), patchi)
         {
@@ -574,10 +644,18 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
             const scalarField& rhob = rho.boundaryField()[patchi];
             forAll(fc, i)
             {
-                const scalar c = beta[fc[i]]*(rhob[i] - rho[fc[i]]);
+                const label X = fc[i];
+                const scalar c = beta[X]*(rhob[i] - rho[X]);
                 if (c != 0)
                 {
-                    addFlux(iP(fc[i]), cellFace{patchi, i}, c);
+                    addFlux(iP(X), cellFace{patchi, i}, c);
+                    const scalar phiX = phiRel.boundaryField()[patchi][i];
+                    emit
+                    (
+                        iP(X), iP(X),
+                        -beta[X]*psi[X]*phiX*(rhob[i] - rho[X])/rho[X]
+                      - beta[X]*psi[X]*phiX
+                    );
                 }
             }
         }

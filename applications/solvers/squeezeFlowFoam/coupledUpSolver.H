@@ -86,6 +86,16 @@ class coupledUpSolver
 
 public:
 
+    //- A compressible phase of the continuity equation: alpha_i/rho_i,
+    //  rho_i, psi_i = d rho_i/dp
+    struct phase
+    {
+        const volScalarField* beta;
+        const volScalarField* rho;
+        const volScalarField* psi;
+    };
+
+
     //- Runtime type information
     ClassName("coupledUpSolver");
 
@@ -108,7 +118,7 @@ public:
         //  continuity equation (absolute).  With the face viscosity muf
         //  the explicit transpose part of the stress of UEqn is
         //  linearised in the block matrix (its Jacobian on both sides);
-        //  phases (beta_i = alpha_i/rho_i, rho_i) and the lagged relative
+        //  phases (beta_i = alpha_i/rho_i, rho_i, psi_i) and the lagged relative
         //  flux phiRel linearise the convective part of the
         //  compressibilities the same way.  Without refactorise the LU
         //  factors of the last factorised system precondition this one
@@ -116,8 +126,7 @@ public:
         (
             const fvVectorMatrix& UEqn,
             const fvScalarMatrix& compressibility,
-            const List<Tuple2<tmp<volScalarField>, tmp<volScalarField>>>&
-                phases,
+            const List<phase>& phases,
             const surfaceScalarField& phiRel,
             const tmp<surfaceScalarField>& muf,
             volVectorField& U,

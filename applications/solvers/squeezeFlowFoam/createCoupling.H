@@ -2,14 +2,16 @@
 // PIMPLE coupling: segregated (default: the under-relaxed SIMPLE-type loop
 // of UEqn.H and pEqn.H) or coupled (one block solve of U and p per outer
 // iteration, coupledUpSolver; serial; the relaxation factors are not used)
+// (solutionControl::dict() returns a copy: keep one)
+const dictionary pimpleDict(pimple.dict());
 const word coupling
 (
-    pimple.dict().getOrDefault<word>("coupling", "segregated")
+    pimpleDict.getOrDefault<word>("coupling", "segregated")
 );
 if (coupling != "segregated" && coupling != "coupled")
 {
-    FatalIOErrorInFunction(pimple.dict())
-        << "Unknown coupling " << coupling << " in " << pimple.dict().name()
+    FatalIOErrorInFunction(pimpleDict)
+        << "Unknown coupling " << coupling << " in " << pimpleDict.name()
         << "; valid: segregated, coupled" << exit(FatalIOError);
 }
 Info<< "Pressure-velocity coupling " << coupling << nl << endl;
@@ -17,7 +19,7 @@ Info<< "Pressure-velocity coupling " << coupling << nl << endl;
 autoPtr<coupledUpSolver> coupledUpPtr;
 if (coupling == "coupled")
 {
-    coupledUpPtr.reset(new coupledUpSolver(mesh, pimple.dict()));
+    coupledUpPtr.reset(new coupledUpSolver(mesh, pimpleDict));
 }
 const auto coupledUp = [&]() -> coupledUpSolver& { return coupledUpPtr(); };
 
@@ -26,14 +28,14 @@ const auto coupledUp = [&]() -> coupledUpSolver& { return coupledUpPtr(); };
 // reuseFactors, default yes)
 const bool reuseFactors
 (
-    pimple.dict().getOrDefault<Switch>("reuseFactors", true)
+    pimpleDict.getOrDefault<Switch>("reuseFactors", true)
 );
 
 // The tolerance of residualControl p (none: no convergence warning)
 scalar pTolerance = -1;
-if (pimple.dict().isDict("residualControl"))
+if (pimpleDict.isDict("residualControl"))
 {
-    const dictionary& rc = pimple.dict().subDict("residualControl");
+    const dictionary& rc = pimpleDict.subDict("residualControl");
     if (rc.isDict(p.name()))
     {
         pTolerance = rc.subDict(p.name()).get<scalar>("tolerance");
