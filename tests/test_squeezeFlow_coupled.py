@@ -5,7 +5,7 @@ iterations, and the convergence control of both couplings.
 
 The film is tutorials/squeezeFlowFoam/stefanFilm (Newtonian, mu = 1e4 Pa s,
 L = 20 mm fixed, h from 2 mm): F/W = 8 mu V L^3/h^3 is exact for it (see
-test_squeezeFlow_stefanFilm.py).  Default tier, about 25 s in all.
+test_squeezeFlow_stefanFilm.py).  Default tier, about 14 s in all (measured 12.1 s for the film).
 """
 
 import re
@@ -46,8 +46,8 @@ def film(tmp_path, foam_env, name, coupling, endTime, nOuter=None):
 def test_coupled_film_closed_form(tmp_path, foam_env):
     """The coupled solve to h = 1.8 mm: force within 1 % of the closed form
     at every step (the band of the segregated loop's test, its measured
-    0.60 % plus 0.4 %; measured coupled: -0.09 % to -0.14 %), at most 5
-    outer iterations per step (median; measured 3) and every step
+    0.60 % plus 0.4 %; measured coupled: -0.23 % to -0.10 %), at most 5
+    outer iterations per step (median; measured 3: 64 steps at 3, one at 5) and every step
     converged to the tutorial's residualControl (no warning)."""
     case = film(tmp_path, foam_env, "coupled", "coupled", 0.2)
     log = run_app(foam_env, ["squeezeFlowFoam"], case).stdout
