@@ -74,6 +74,26 @@ def test_unconverged_step_warns(tmp_path, foam_env):
     assert float(m.group(1)) > 1e-6
 
 
+def test_divergence_names_the_cause(tmp_path, foam_env):
+    """Outer iterations that diverge in a film without air (U relaxation
+    0.95: measured to blow up in step 1) stop naming the relaxation, not
+    the air floor viscosityRatioMin, and suggest the coupled solve."""
+    case = film(tmp_path, foam_env, "diverge", "segregated", 3e-4)
+    f = FoamFile(case / "system" / "fvSolution")
+    for key in ("U", "UFinal"):
+        f[("relaxationFactors", "equations", key)] = 0.95
+    proc = run_app(foam_env, ["squeezeFlowFoam"], case, check=False)
+    out = proc.stdout
+    assert proc.returncode != 0
+    assert "FOAM FATAL ERROR" in out, out[-3000:]
+    msg = out[out.index("FOAM FATAL ERROR"):]
+    assert "diverged within the time step" in msg, msg
+    assert "largest air fraction 0)" in msg
+    assert "there is no air" in msg and "p 0.3, U 0.95" in msg
+    assert "viscosityRatioMin" not in msg
+    assert "set coupling coupled" in msg
+
+
 def test_unknown_coupling(tmp_path, foam_env):
     case = film(tmp_path, foam_env, "typo", "couple", 3e-4)
     proc = run_app(foam_env, ["squeezeFlowFoam"], case, check=False)

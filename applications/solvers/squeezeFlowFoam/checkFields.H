@@ -134,14 +134,33 @@
                     << " dictionary in " << squeezeFlowProperties.objectPath()
                     << ", now " << mixture.air().viscosityRatioMin() << ")";
             }
-            else
+            else if (muMeltMax > 10*muMeltMin)
             {
                 FatalError
-                    << "there is no air, so the cause is the viscosity"
+                    << "there is no air, so the likely cause is the viscosity"
                     << " contrast within the melt (a shear-thinning law with"
                     << " a high etaMax, or etaSolid) or a time step too large"
                     << " for the outer iterations; lower etaMax of the card"
                     << " or the time step (maxCo, maxGapFraction)";
+            }
+            else
+            {
+                FatalError
+                    << "there is no air and the melt viscosity is nearly"
+                    << " uniform, so the likely cause is the relaxation of"
+                    << " the outer iterations (relaxationFactors in"
+                    << " system/fvSolution: p "
+                    << (
+                           mesh.relaxField(p.name())
+                         ? mesh.fieldRelaxationFactor(p.name()) : 1
+                       )
+                    << ", U "
+                    << (
+                           mesh.relaxEquation(U.name())
+                         ? mesh.equationRelaxationFactor(U.name()) : 1
+                       )
+                    << "; the tutorials use 0.3 and 0.7) or the time step"
+                    << " (maxCo, maxGapFraction)";
             }
             if (coupling == "segregated")
             {
