@@ -1,0 +1,142 @@
+// One block-coupled solve of velocity and pressure (PIMPLE coupling
+// coupled, coupledUpSolver.H): the momentum matrix (not under-relaxed)
+// and the continuity with the phase compressibilities in one system, so
+// that an outer iteration is left with the non-linearities only
+{
+    #include "UEqnMatrix.H"
+
+    p.storePrevIter();
+
+    #include "compressibility.H"
+
+    fvScalarMatrix pEqnComp(pEqnComp2());
+    if (pEqnComp1.valid())
+    {
+        pEqnComp += pEqnComp1();
+    }
+
+    // Newton for the factor 1/rho_i of (alpha_i/rho_i)(rho_i - rho_i^0)/dt:
+    // its derivative is alpha_i psi_i rho_i^0/(rho_i^2 dt), the matrices'
+    // implicit part alpha_i psi_i/(rho_i dt) times rho_i^0/rho_i.  The
+    // difference as a deferred correction (zero at convergence): the air
+    // of a cell the front passes doubles its pressure within a step, and
+    // the lagged factor alone halves the convergence rate there
+    {
+        const auto addNewton = [&]
+        (
+            const fvScalarMatrix& M,
+            const volScalarField& rho
+        )
+        {
+            const scalarField dd
+            (
+                M.diag()
+               *(rho.oldTime().primitiveField()/rho.primitiveField() - 1)
+            );
+            pEqnComp.diag() += dd;
+            pEqnComp.source() += dd*p.primitiveField();
+        };
+        addNewton(pEqnComp2(), mixture.rho2());
+        if (pEqnComp1.valid())
+        {
+            addNewton(pEqnComp1(), mixture.rho1());
+        }
+    }
+
+    // The phases' beta_i = alpha_i/rho_i and rho_i of the convective part
+    // of the compressibilities (linearised in the block solve); the air's
+    // beta from its matrix's implicit part, alpha2c psi2/rho2 V/dt (Euler),
+    // which holds the share of the air that is compressible; psi_i
+    volScalarField beta2
+    (
+        IOobject("beta.air", runTime.timeName(), mesh),
+        mesh,
+        dimensionedScalar(dimVolume/dimMass, Zero)
+    );
+    beta2.primitiveFieldRef() =
+        pEqnComp2().diag()
+       /(mesh.V().field()*mixture.psi2().primitiveField()*rDeltaT.value());
+
+    List<coupledUpSolver::phase> phases
+    (
+        1, {&beta2, &mixture.rho2(), &mixture.psi2()}
+    );
+
+    autoPtr<volScalarField> beta1Ptr;
+    if (pEqnComp1.valid())
+    {
+        beta1Ptr.reset(new volScalarField("beta.melt", alpha1/mixture.rho1()));
+        phases.append({&beta1Ptr(), &mixture.rho1(), &mixture.psi1()});
+    }
+
+    phi = coupledUp().solve
+    (
+        UEqn, pEqnComp, phases, phi, tmp<surfaceScalarField>(muf), U, p,
+        pimple.firstIter() || !reuseFactors
+    );
+
+    // The convergence measure of the segregated loop
+    // (pressureIncrementMatrix.H): the largest change of p relative to
+    // the pressure scale of the flow
+    {
+        const scalar range =
+            gMax(p.primitiveField()) - gMin(p.primitiveField());
+        pResidual =
+            gMax(mag(p.primitiveField() - p.prevIter().primitiveField())())
+           /max(max(range, pScale), VSMALL);
+
+        solverPerformance report("coupledUpSolver", p.name());
+        report.initialResidual() = pResidual;
+        report.finalResidual() = pResidual;
+        report.nIterations() = 1;
+        mesh.setSolverPerformance(p.name(), report);
+
+        Info<< "coupledUpSolver: max|dp|/max(range(p), pScale) = "
+            << pResidual << endl;
+    }
+
+    mixtureDilatation = pEqnComp2() & p;
+    if (pEqnComp1.valid())
+    {
+        meltDilatation = pEqnComp1() & p;
+        mixtureDilatation += meltDilatation;
+    }
+
+    if (debugPressure)
+    {
+        // The continuity error the block solve left, against the flux
+        // scale of the cells
+        const scalarField err
+        (
+            mag(fvc::div(phi)().primitiveField() + mixtureDilatation)
+        );
+        Info<< "coupledUpSolver: max |div(phi) + dilatation| = "
+            << gMax(err) << " 1/s, p in [" << gMin(p.primitiveField())
+            << ", " << gMax(p.primitiveField()) << "] Pa, |U| max "
+            << gMax(mag(U.primitiveField())()) << " m/s" << endl;
+
+        // Where p changed most (serial diagnostics)
+        const scalarField dp
+        (
+            mag(p.primitiveField() - p.prevIter().primitiveField())
+        );
+        const label celli = findMax(dp);
+        if (celli >= 0)
+        {
+            Info<< "    max |dp| " << dp[celli] << " Pa at "
+                << mesh.C()[celli] << ": alpha " << alpha1[celli]
+                << ", mu " << mixture.mu()[celli] << ", p " << p[celli]
+                << ", U " << U[celli] << endl;
+        }
+    }
+
+    {
+        const word checkStage("outer iteration");
+        #include "checkFields.H"
+    }
+
+    // Flux relative to the moving mesh for the transport equations
+    fvc::makeRelative(phi, U);
+
+    mixture.correctThermo();
+}
