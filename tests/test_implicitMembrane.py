@@ -28,7 +28,9 @@ from foamlib import FoamFile
 
 from conftest import run_app
 from formflow.foamcase import get_entry, set_entry  # noqa: E402
-from formflow.membraneReference import H0, reference_pole_height  # noqa: E402
+from formflow.membraneReference import (H0, reference_pole_height,  # noqa: E402
+                                        reference_pressure_curve)
+from scipy.interpolate import CubicSpline
 from test_membrane_inflation import (copy_tutorial, mesh_and_run,  # noqa: E402
                                      pole_height_errors, read_monitor)
 
@@ -414,3 +416,104 @@ def test_contact_plate_implicit_energy(tmp_path, foam_env, contact, law):
     the explicit test)."""
     case, above, mon, err = plate_implicit(tmp_path, foam_env, contact, law)
     assert err < 0.05
+
+
+# ---------------------------------------------------------------------------
+# Volume control: the bordered Newton system (pressure as an unknown)
+# ---------------------------------------------------------------------------
+
+def volume_controlled_case(tmp_path, name, integration, coeffs):
+    """test_membrane_inflation.test_volume_control_past_maximum's case: the
+    neo-Hookean disc (C10 = 1.2e5 Pa) inflated by the volume table
+    0 -> 0.004 m3 over 2 s, held to 2.2 s."""
+    case = implicit_case(tmp_path, name, integration, coeffs, endTime=2.2)
+    props = case / "constant" / "membraneProperties"
+    del FoamFile(props)["pressure"]
+    set_entry(props, "volume", "table ((0 0) (2 0.004) (2.2 0.004))",
+              add=True)
+    card = case / "constant" / "materialProperties"
+    set_entry(card, "C10", "1.2e5", nested=True)
+    set_entry(card, "C01", "0", nested=True)
+    return case
+
+
+def check_volume_control_past_maximum(mon, label):
+    """The bands of test_volume_control_past_maximum (explicit), with the
+    place of the maximum in time (the implicit steps are not uniform)."""
+    p, H, V = mon["pressure"], mon["maxDisplacement"], mon["enclosedVolume"]
+    t = mon["time"]
+    target = np.interp(t, [0, 2, 2.2], [0, 0.004, 0.004])
+    verr = np.max(np.abs(V - target))
+    # the explicit band 1e-3 of the final volume; the constraint row of
+    # the bordered system holds V = V(t) to the Newton tolerance
+    assert verr < 1e-3 * 0.004
+    # a pressure maximum inside the run (30-90% of it), then a fall of
+    # at least 2%
+    imax = np.argmax(p)
+    assert 0.3 * 2.2 < t[imax] < 0.9 * 2.2
+    assert p[-1] < 0.98 * p[imax]
+    # the pressure rises before the maximum and falls after it
+    # the pressure rises before the maximum and falls after it, above
+    # 10% of the maximum: before, the start from rest (the volume rate
+    # jumps to 0.002 m3/s at t = 0, a flat disc without stiffness across
+    # its plane) leaves a decaying oscillation of period 2 dt in the
+    # pressure, Newmark's multiplier of a position constraint (measured
+    # under implicit: down to -88 Pa, 1% of the maximum, gone by 0.1 s)
+    istart = np.argmax(p > 0.1 * p[imax])
+    assert imax - istart > 10
+    assert np.all(np.diff(p[istart: imax + 1]) > 0)
+    assert p.min() > -0.02 * p[imax]
+    assert np.all(np.diff(p[imax:]) < 0.01 * p[imax])
+    Href, Pref = reference_pressure_curve(
+        1.2e5, 0.0, np.linspace(1.02, 3.2, 24))
+    pref = CubicSpline(Href, Pref)
+    assert Href[-1] > H[-1]
+    errs = {}
+    for Hk in [0.05, 0.08, 0.11, H[-1]]:
+        i = np.argmin(np.abs(H - Hk))
+        errs[Hk] = p[i] / pref(H[i]) - 1
+    print(label, "volume error", verr / 0.004, "pressure errors", errs,
+          "max p", p[imax], "at t", t[imax], "reference max", Pref.max(),
+          "final p", p[-1])
+    # 3%: the band of the explicit test (the coarse-mesh error)
+    for Hk, e in errs.items():
+        assert abs(e) < 0.03, (Hk, e)
+    assert p[imax] == pytest.approx(Pref.max(), rel=0.03)
+
+
+def test_volume_control_past_maximum_implicit(tmp_path, foam_env):
+    """Volume control under implicit (the bordered system): the pressure
+    rises, peaks and falls along the shooting reference p(H) (within the
+    explicit test's 3%), the volume follows its table, and Newton
+    converges in every step, also through the pressure maximum where the
+    tangent at fixed pressure loses its stiffness."""
+    case = volume_controlled_case(
+        tmp_path, "vc", "implicit",
+        "implicitCoeffs { deltaT 0.01; maxDeltaT 0.02; }")
+    log = mesh_and_run(foam_env, case)
+    assert "Volume control" in log
+    steps = newton_steps(log)
+    assert steps and all(s[4] for s in steps)
+    its = [s[3] for s in steps]
+    print("implicit volume control:", len(steps), "steps, Newton",
+          np.mean(its), "mean", max(its), "max")
+    check_volume_control_past_maximum(read_monitor(case), "implicit")
+
+
+def test_volume_control_past_maximum_quasi_static(tmp_path, foam_env):
+    """The same under quasiStatic after an implicit start to 0.2 s (the
+    flat unstressed disc has no stiffness across its plane): past the
+    maximum the static tangent at fixed pressure is indefinite, the
+    bordered system is not."""
+    case = volume_controlled_case(
+        tmp_path, "vcqs", "((0 implicit) (0.2 quasiStatic))",
+        "implicitCoeffs { deltaT 0.005; maxDeltaT 0.01; }\n"
+        "quasiStaticCoeffs { deltaT 0.01; maxDeltaT 0.02; }")
+    log = mesh_and_run(foam_env, case)
+    steps = newton_steps(log)
+    qs = [s for s in steps if s[0] == "quasiStatic"]
+    assert qs and all(s[4] for s in qs)
+    its = [s[3] for s in qs]
+    print("quasiStatic volume control:", len(qs), "steps, Newton",
+          np.mean(its), "mean", max(its), "max")
+    check_volume_control_past_maximum(read_monitor(case), "quasiStatic")

@@ -702,6 +702,23 @@ public:
                 const scalar t
             );
 
+            //- Volume control: set the trial pressure [Pa] of an implicit
+            //  step (the loads own it), before setTrialState
+            void setTrialPressure(const scalar p);
+
+            //- The pressure load per unit pressure at the current state:
+            //  the nodal area vectors [m^2], d f_ext/dp
+            const vectorField& nodeAreas() const
+            {
+                return nodeArea_;
+            }
+
+            //- The gradient of the enclosed volume with respect to the
+            //  node positions at the current state [m^2]: for each
+            //  triangle of V = sum w x1.(x2 ^ x3)/6, dV/dx1 = w x2 ^ x3/6
+            //  and cyclic
+            tmp<vectorField> volumeGradient() const;
+
             //- The tangent of every triangle at the current trial state:
             //  d(f_int - f_pressure)/dx of its 9 nodal coordinates with
             //  the velocities v(x) of the scheme, dv/dx = dvdx [1/s].

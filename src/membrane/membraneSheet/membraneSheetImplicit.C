@@ -93,6 +93,31 @@ void Foam::membraneSheet::setTrialState
 }
 
 
+void Foam::membraneSheet::setTrialPressure(const scalar p)
+{
+    loads_.setPressure(p);
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::membraneSheet::volumeGradient() const
+{
+    tmp<vectorField> tg(new vectorField(x_.size(), Zero));
+    vectorField& g = tg.ref();
+    forAll(triPoints_, ti)
+    {
+        const FixedList<label, 3>& tp = triPoints_[ti];
+        const scalar w6 = triWeight_[ti]/6;
+        const point& x1 = x_[tp[0]];
+        const point& x2 = x_[tp[1]];
+        const point& x3 = x_[tp[2]];
+        g[tp[0]] += w6*(x2 ^ x3);
+        g[tp[1]] += w6*(x3 ^ x1);
+        g[tp[2]] += w6*(x1 ^ x2);
+    }
+    return tg;
+}
+
+
 void Foam::membraneSheet::finishImplicitStep
 (
     const scalar t,

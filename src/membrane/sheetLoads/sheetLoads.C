@@ -202,6 +202,30 @@ void Foam::sheetLoads::correctPressure
 }
 
 
+Foam::scalar Foam::sheetLoads::targetVolume(const scalar t) const
+{
+    if (!volume_.valid())
+    {
+        FatalErrorInFunction
+            << "No volume control (entry volume): no target volume"
+            << abort(FatalError);
+    }
+    return volume_->value(t);
+}
+
+
+void Foam::sheetLoads::setPressure(const scalar p)
+{
+    if (!volume_.valid())
+    {
+        FatalErrorInFunction
+            << "The pressure is set by the table of entry pressure under "
+            << "pressure control" << abort(FatalError);
+    }
+    p_ = p;
+}
+
+
 void Foam::sheetLoads::writeState(Ostream& os) const
 {
     os.writeEntry("p", p_);

@@ -28,6 +28,10 @@ Description
     the optional stretch vs time of the clamped nodes about their centroid
     (entry clampedStretch).
 
+    The implicit schemes solve the pressure with the positions (bordered
+    Newton system, see sheetIntegrators::newmark) and set it through
+    setPressure.
+
     State: the current pressure p (entry p of the restart state).
 
 SourceFiles
@@ -151,6 +155,13 @@ public:
             const vectorField& nodeArea,
             vectorField& fExt
         );
+
+        //- Volume control: the target enclosed volume at time t [m^3]
+        scalar targetVolume(const scalar t) const;
+
+        //- Volume control: set the pressure [Pa], an unknown of the
+        //  implicit step (the bordered Newton system of newmark)
+        void setPressure(const scalar p);
 
         //- Is the clamped edge stretched?
         bool clampedStretch() const

@@ -157,17 +157,19 @@ bool Foam::sheetIntegrators::newmark::advance
     const scalar dt
 )
 {
-    if (sheet.loads().volumeControl())
-    {
-        FatalIOErrorInFunction(dict_)
-            << "Entry volume of " << dict_.name() << ": volume control is "
-            << "not available with integration " << type() << " (the "
-            << "bordered system is not implemented); use pressure or "
-            << "integration explicit" << exit(FatalIOError);
-    }
-
     const label n = sheet.points().size();
     const scalar t1 = t + dt;
+
+    // Volume control: the pressure p is an unknown of the step with the
+    // constraint V(x) = V(t1) (the bordered system, block-eliminated below)
+    const bool volume = sheet.loads().volumeControl();
+    const scalar p0 = sheet.pressure();
+    const scalar Vtarget = volume ? sheet.loads().targetVolume(t1) : 0;
+    const scalar Vscale =
+        volume
+      ? max(max(mag(Vtarget), mag(sheet.enclosedVolume())), VSMALL)
+      : 1;
+    scalar p = p0;
 
     // The state at t
     const pointField x0(sheet.points());
@@ -266,9 +268,14 @@ bool Foam::sheetIntegrators::newmark::advance
     // convergence test
     eVec R(nDof);
     scalar fScale = 0;
+    scalar dVol = 0;
     auto residual = [&](const pointField& x) -> scalar
     {
         kinematics(x);
+        if (volume)
+        {
+            sheet.setTrialPressure(p);
+        }
 
         // A trial state the law rejects (a collapsed element): no
         // residual, the line search or the step cut goes back
@@ -310,7 +317,24 @@ bool Foam::sheetIntegrators::newmark::advance
             }
         }
         fScale = Foam::sqrt(max(si, max(se, sa)));
+        if (volume)
+        {
+            dVol = sheet.enclosedVolume() - Vtarget;
+        }
         return R.norm();
+    };
+
+    // Volume control: the stiffness kV [N/m^3] that weighs the volume
+    // error against |R| in the line search (|f_p|/|dV/dp| of the
+    // linearised step); its convergence: |V - V(t1)| <= tolerance Vscale
+    scalar kV = 0;
+    auto merit = [&](const scalar rf) -> scalar
+    {
+        return volume ? Foam::sqrt(sqr(rf) + sqr(kV*dVol)) : rf;
+    };
+    auto volumeConverged = [&]() -> bool
+    {
+        return !volume || mag(dVol) <= tolerance_*Vscale;
     };
 
     // Predictor: a1 = a0 (the quasi-static one: the velocity continues)
@@ -344,6 +368,10 @@ bool Foam::sheetIntegrators::newmark::advance
     {
         Info<< type() << ": t = " << t1 << " dt = " << dt
             << " the predictor is rejected by the law" << endl;
+        if (volume)
+        {
+            sheet.setTrialPressure(p0);
+        }
         sheet.setTrialState(x0, v0, t);
         return false;
     }
@@ -357,7 +385,9 @@ bool Foam::sheetIntegrators::newmark::advance
     word used;
     // With tools the contact stiffness is set at the first tangent: at
     // least one iteration
-    bool converged = !penalty && (r <= tolerance_*fScale || r < VSMALL);
+    bool converged =
+        !penalty && volumeConverged()
+     && (r <= tolerance_*fScale || r < VSMALL);
     bool smallStep = false;
     label iter = 0;
 
@@ -508,7 +538,47 @@ bool Foam::sheetIntegrators::newmark::advance
                 }
             }
             cpuTime timer;
-            ok = linearSolver_->solve(Ks, -R, du);
+            scalar dp = 0;
+            if (volume)
+            {
+                // Block elimination of the bordered system
+                //     [K    -f_p] [dx]     [R        ]
+                //     [g^T   0  ] [dp] = - [V - V(t1)]
+                // (g = dV/dx, f_p = df_ext/dp on the dofs): with one
+                // factorisation, dx = -K^-1 R + dp K^-1 f_p and dp from
+                // the constraint row
+                const vectorField gV(sheet.volumeGradient());
+                const vectorField& fp = sheet.nodeAreas();
+                sparseSolver::columns B(nDof, 2), X(nDof, 2);
+                eVec g(nDof);
+                forAll(x, i)
+                {
+                    if (dof0[i] < 0) continue;
+                    for (label k = 0; k < nPerNode; ++k)
+                    {
+                        B(dof0[i] + k, 0) = -R(dof0[i] + k);
+                        B(dof0[i] + k, 1) = fp[i] & basis[k];
+                        g(dof0[i] + k) = gV[i] & basis[k];
+                    }
+                }
+                ok = linearSolver_->solveColumns(Ks, B, X);
+                if (ok)
+                {
+                    const scalar gb = g.dot(X.col(1));
+                    ok = (mag(gb) > VSMALL);
+                    if (ok)
+                    {
+                        dp = -(dVol + g.dot(X.col(0)))/gb;
+                        du = X.col(0) + dp*X.col(1);
+                        kV = B.col(1).norm()/mag(gb);
+                        ok = du.allFinite();
+                    }
+                }
+            }
+            else
+            {
+                ok = linearSolver_->solve(Ks, -R, du);
+            }
             used = linearSolver_->used();
             solveTime += timer.cpuTimeIncrement();
 
@@ -517,6 +587,7 @@ bool Foam::sheetIntegrators::newmark::advance
             // cannot lower it any more)
             if (ok && du.lpNorm<Eigen::Infinity>() < dxTolerance_)
             {
+                p += dp;
                 forAll(x, i)
                 {
                     if (dof0[i] < 0) continue;
@@ -537,12 +608,14 @@ bool Foam::sheetIntegrators::newmark::advance
             {
                 // Backtracking line search on |R|
                 const pointField xStart(x);
-                const scalar rStart = r;
+                const scalar pStart = p;
+                const scalar rStart = merit(r);
                 scalar lambda = 1;
                 bool decreased = false;
                 for (label ls = 0; ls < 30; ++ls)
                 {
                     x = xStart;
+                    p = pStart + lambda*dp;
                     forAll(x, i)
                     {
                         if (dof0[i] < 0) continue;
@@ -552,7 +625,7 @@ bool Foam::sheetIntegrators::newmark::advance
                         }
                     }
                     r = residual(x);
-                    if (r < GREAT && r < (1 - 1e-4*lambda)*rStart)
+                    if (r < GREAT && merit(r) < (1 - 1e-4*lambda)*rStart)
                     {
                         decreased = true;
                         break;
@@ -564,6 +637,7 @@ bool Foam::sheetIntegrators::newmark::advance
                     break;
                 }
                 x = xStart;
+                p = pStart;
                 r = residual(x);
                 ok = false;
             }
@@ -585,7 +659,8 @@ bool Foam::sheetIntegrators::newmark::advance
         shift = (shift > 1e-8 ? 0.01*shift : 0);
 
         history.append(r);
-        converged = (r <= tolerance_*fScale || smallStep);
+        converged =
+            (r <= tolerance_*fScale || smallStep) && volumeConverged();
     }
 
     nIterations_ += iter;
@@ -597,11 +672,20 @@ bool Foam::sheetIntegrators::newmark::advance
         Info<< ' ' << rk;
     }
     Info<< " (tol " << tolerance_*fScale << ", " << used
-        << ") solve " << solveTime << " s" << endl;
+        << ") solve " << solveTime << " s";
+    if (volume)
+    {
+        Info<< " p = " << p << " V - V(t1) = " << dVol;
+    }
+    Info<< endl;
 
     if (!converged)
     {
         // Back to the state at t
+        if (volume)
+        {
+            sheet.setTrialPressure(p0);
+        }
         sheet.setTrialState(x0, v0, t);
         return false;
     }

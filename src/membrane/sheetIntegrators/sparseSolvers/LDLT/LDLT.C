@@ -57,4 +57,19 @@ bool Foam::sparseSolvers::LDLT::solve
 }
 
 
+bool Foam::sparseSolvers::LDLT::solveColumns
+(
+    const matrix& K,
+    const columns& B,
+    columns& X
+)
+{
+    Eigen::SimplicialLDLT<matrix> ldlt(K);
+    if (ldlt.info() != Eigen::Success) return false;
+    X = ldlt.solve(B);
+
+    return X.allFinite();
+}
+
+
 // ************************************************************************* //

@@ -59,4 +59,21 @@ bool Foam::sparseSolvers::LU::solve
 }
 
 
+bool Foam::sparseSolvers::LU::solveColumns
+(
+    const matrix& K,
+    const columns& B,
+    columns& X
+)
+{
+    Eigen::SparseLU<matrix> lu;
+    lu.analyzePattern(K);
+    lu.factorize(K);
+    if (lu.info() != Eigen::Success) return false;
+    X = lu.solve(B);
+
+    return X.allFinite();
+}
+
+
 // ************************************************************************* //

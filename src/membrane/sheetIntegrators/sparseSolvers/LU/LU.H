@@ -69,6 +69,14 @@ public:
 
         //- Solve K x = b; false on failure
         virtual bool solve(const matrix& K, const column& b, column& x);
+
+        //- Solve K X = B with one factorisation
+        virtual bool solveColumns
+        (
+            const matrix& K,
+            const columns& B,
+            columns& X
+        );
 };
 
 

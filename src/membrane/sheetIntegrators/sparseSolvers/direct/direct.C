@@ -43,12 +43,7 @@ Foam::sparseSolvers::direct::direct(const dictionary& dict)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-bool Foam::sparseSolvers::direct::solve
-(
-    const matrix& K,
-    const column& b,
-    column& x
-)
+void Foam::sparseSolvers::direct::select(const matrix& K)
 {
     // The Cholesky factorisation is cheaper, but reads only one triangle:
     // only for a tangent symmetric to round-off
@@ -62,8 +57,30 @@ bool Foam::sparseSolvers::direct::solve
     {
         used_ = &lu_;
     }
+}
 
+
+bool Foam::sparseSolvers::direct::solve
+(
+    const matrix& K,
+    const column& b,
+    column& x
+)
+{
+    select(K);
     return used_->solve(K, b, x);
+}
+
+
+bool Foam::sparseSolvers::direct::solveColumns
+(
+    const matrix& K,
+    const columns& B,
+    columns& X
+)
+{
+    select(K);
+    return used_->solveColumns(K, B, X);
 }
 
 

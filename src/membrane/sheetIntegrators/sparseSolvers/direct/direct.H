@@ -62,6 +62,12 @@ class direct
         sparseSolver* used_;
 
 
+    // Private Member Functions
+
+        //- Choose the factorisation of K (sets used_)
+        void select(const matrix& K);
+
+
 public:
 
     //- Runtime type information
@@ -82,6 +88,14 @@ public:
 
         //- Solve K x = b with LDLT or LU; false on failure
         virtual bool solve(const matrix& K, const column& b, column& x);
+
+        //- Solve K X = B with one factorisation
+        virtual bool solveColumns
+        (
+            const matrix& K,
+            const columns& B,
+            columns& X
+        );
 
         //- The factorisation of the last solve (direct before any)
         virtual const word& used() const

@@ -32,4 +32,27 @@ Foam::sparseSolver::sparseSolver(const dictionary&)
 {}
 
 
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::sparseSolver::solveColumns
+(
+    const matrix& K,
+    const columns& B,
+    columns& X
+)
+{
+    X.resize(B.rows(), B.cols());
+    column x(B.rows());
+    for (Eigen::Index j = 0; j < B.cols(); ++j)
+    {
+        if (!solve(K, B.col(j), x))
+        {
+            return false;
+        }
+        X.col(j) = x;
+    }
+    return true;
+}
+
+
 // ************************************************************************* //

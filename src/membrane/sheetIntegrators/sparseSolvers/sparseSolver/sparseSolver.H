@@ -29,7 +29,9 @@ Description
 
     solve(K, b, x) returns false where the factorisation or the iteration
     fails (the caller raises its diagonal shift); used() names the solver
-    of the last solve (the log line of the step).
+    of the last solve (the log line of the step).  solveColumns(K, B, X)
+    solves several right-hand sides (one factorisation for the direct
+    solvers).
 
 SourceFiles
     sparseSolver.C
@@ -63,6 +65,7 @@ public:
 
         typedef Eigen::SparseMatrix<double> matrix;
         typedef Eigen::VectorXd column;
+        typedef Eigen::MatrixXd columns;
 
 
     //- Runtime type information
@@ -107,6 +110,16 @@ public:
 
         //- Solve K x = b; false on failure (or a non-finite x)
         virtual bool solve(const matrix& K, const column& b, column& x) = 0;
+
+        //- Solve K X = B for the columns of B (the bordered system of
+        //  volume control); the direct solvers factorise K once, the
+        //  default solves column by column; false on any failure
+        virtual bool solveColumns
+        (
+            const matrix& K,
+            const columns& B,
+            columns& X
+        );
 
         //- The solver of the last solve
         virtual const word& used() const
