@@ -49,6 +49,18 @@ Description
       larger penetrations are logged.  Not for perfectStick.  On the hat
       forming Newton stalls on the faceted tools (see the README).
 
+    Volume control (entry volume of sheetLoads): the pressure p is an
+    unknown of the step, with the constraint V(x1) = V(t1), a bordered
+    system solved by block elimination with one factorisation of K:
+
+    \verbatim
+        [K    -f_p] [dx]     [R        ]     dx = -K^-1 R + dp K^-1 f_p
+        [g^T   0  ] [dp] = - [V - V(t1)]     dp from the constraint row
+    \endverbatim
+
+    (f_p = df_ext/dp the nodal area vectors, g = dV/dx); the converged
+    pressure is set in the loads (their restart state).
+
     The linear solve is Eigen's (coefficient linearSolver, a sparseSolver):
     direct (the default: SimplicialLDLT when the tangent is symmetric, to
     1e-10 of its norm, SparseLU otherwise, e.g. under a follower pressure),
