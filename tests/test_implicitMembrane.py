@@ -11,6 +11,10 @@ existing verifications of the explicit scheme, with their bands:
 - the energy balance W_ext = U + K + D within 2% (same band);
 - the gravity sag against the dead-load reference within 2% (same band);
 - Newton's quadratic convergence from the logged residual sequences;
+- volume control (the bordered system) past the pressure maximum of a
+  neo-Hookean disc, under implicit and quasiStatic, against the shooting
+  p(H) curve within 3% (the band of the explicit test), its restart past
+  the maximum; pressure control cannot pass the maximum (a runaway);
 - a restart from a write time under implicit continues the run with the
   saved adaptive step (and an older state without it still restarts);
 - every linear solver (linearSolver) gives the default run's result;
@@ -481,23 +485,51 @@ def check_volume_control_past_maximum(mon, label):
     assert p[imax] == pytest.approx(Pref.max(), rel=0.03)
 
 
-def test_volume_control_past_maximum_implicit(tmp_path, foam_env):
+@pytest.fixture(scope="module")
+def implicit_volume_control(tmp_path_factory, foam_env):
+    case = volume_controlled_case(
+        tmp_path_factory.mktemp("volume"), "vc", "implicit",
+        "implicitCoeffs { deltaT 0.01; maxDeltaT 0.02; }")
+    log = mesh_and_run(foam_env, case)
+    return case, log, read_monitor(case)
+
+
+def test_volume_control_past_maximum_implicit(implicit_volume_control):
     """Volume control under implicit (the bordered system): the pressure
     rises, peaks and falls along the shooting reference p(H) (within the
     explicit test's 3%), the volume follows its table, and Newton
     converges in every step, also through the pressure maximum where the
     tangent at fixed pressure loses its stiffness."""
-    case = volume_controlled_case(
-        tmp_path, "vc", "implicit",
-        "implicitCoeffs { deltaT 0.01; maxDeltaT 0.02; }")
-    log = mesh_and_run(foam_env, case)
+    case, log, mon = implicit_volume_control
     assert "Volume control" in log
     steps = newton_steps(log)
     assert steps and all(s[4] for s in steps)
     its = [s[3] for s in steps]
     print("implicit volume control:", len(steps), "steps, Newton",
           np.mean(its), "mean", max(its), "max")
-    check_volume_control_past_maximum(read_monitor(case), "implicit")
+    check_volume_control_past_maximum(mon, "implicit")
+
+
+def test_volume_control_restart(tmp_path, foam_env,
+                                implicit_volume_control):
+    """The pressure of volume control is restart state (the loads' p):
+    a restart at 1.6 s, past the maximum, takes the uninterrupted run's
+    steps and ends at its pressure within 1e-9 (the state is written at
+    17 digits; the restart repeats the arithmetic up to round-off)."""
+    full, log, mon = implicit_volume_control
+    case = tmp_path / "vcrestart"
+    shutil.copytree(full, case, ignore=shutil.ignore_patterns(
+        "postProcessing", "1.8", "2", "2.2", "log*"))
+    set_entry(case / "system" / "controlDict", "startFrom", "latestTime")
+    log2 = run_app(foam_env, ["membraneFormingFoam"], case).stdout
+    after = [(s[1], s[2]) for s in newton_steps(log) if s[1] > 1.6 + 1e-9]
+    steps2 = [(s[1], s[2]) for s in newton_steps(log2)]
+    assert steps2 == after
+    mon2 = read_monitor_from(case, "1.6")
+    print("volume control restart: p at 2.2 s", mon2["pressure"][-1],
+          mon["pressure"][-1])
+    assert mon2["pressure"][-1] == pytest.approx(mon["pressure"][-1],
+                                                 rel=1e-9)
 
 
 def test_volume_control_past_maximum_quasi_static(tmp_path, foam_env):
@@ -517,3 +549,34 @@ def test_volume_control_past_maximum_quasi_static(tmp_path, foam_env):
     print("quasiStatic volume control:", len(qs), "steps, Newton",
           np.mean(its), "mean", max(its), "max")
     check_volume_control_past_maximum(read_monitor(case), "quasiStatic")
+
+
+def test_pressure_control_cannot_pass_maximum_implicit(tmp_path, foam_env):
+    """The same disc under pressure control, ramped to 9.5 kPa (above the
+    reference maximum 9.02 kPa): no equilibrium exists above the maximum,
+    the implicit run snaps through (the pole height runs away once the
+    ramp passes the maximum) and stops at minDeltaT keeping the last good
+    time; the volume control above passes the same maximum."""
+    case = implicit_case(tmp_path, "pc", "implicit",
+                         "implicitCoeffs { deltaT 0.01; maxDeltaT 0.02; }",
+                         endTime=2.2)
+    props = case / "constant" / "membraneProperties"
+    set_entry(props, "pressure", "table ((0 0) (2 9500) (2.2 9500))")
+    card = case / "constant" / "materialProperties"
+    set_entry(card, "C10", "1.2e5", nested=True)
+    set_entry(card, "C01", "0", nested=True)
+    log = mesh_and_run(foam_env, case, expect_fail=True)
+    assert "implicitCoeffs/minDeltaT" in log
+    assert "the last good time is" in log
+    mon = read_monitor(case)
+    p, H = mon["pressure"], mon["maxDisplacement"]
+    Href, Pref = reference_pressure_curve(
+        1.2e5, 0.0, np.linspace(1.02, 3.2, 24))
+    # the runaway: beyond the reference curve's largest pole height
+    # (pole stretch 3.2), first reached above the maximum pressure
+    run = np.argmax(H > Href[-1])
+    assert H[run] > Href[-1]
+    print("pressure control: runaway at p", p[run], "reference max",
+          Pref.max(), "last H", H[-1])
+    assert 0.98 * Pref.max() < p[run] < 9500
+    assert H[-1] > 10 * Href[-1]
