@@ -11,6 +11,10 @@ existing verifications of the explicit scheme, with their bands:
 - the energy balance W_ext = U + K + D within 2% (same band);
 - the gravity sag against the dead-load reference within 2% (same band);
 - Newton's quadratic convergence from the logged residual sequences;
+- volume control (the bordered system) past the pressure maximum of a
+  neo-Hookean disc, under implicit and quasiStatic, against the shooting
+  p(H) curve within 3% (the band of the explicit test), its restart past
+  the maximum; pressure control cannot pass the maximum (a runaway);
 - a restart from a write time under implicit continues the run with the
   saved adaptive step (and an older state without it still restarts);
 - every linear solver (linearSolver) gives the default run's result;
@@ -28,7 +32,9 @@ from foamlib import FoamFile
 
 from conftest import run_app
 from formflow.foamcase import get_entry, set_entry  # noqa: E402
-from formflow.membraneReference import H0, reference_pole_height  # noqa: E402
+from formflow.membraneReference import (H0, reference_pole_height,  # noqa: E402
+                                        reference_pressure_curve)
+from scipy.interpolate import CubicSpline
 from test_membrane_inflation import (copy_tutorial, mesh_and_run,  # noqa: E402
                                      pole_height_errors, read_monitor)
 
@@ -414,3 +420,163 @@ def test_contact_plate_implicit_energy(tmp_path, foam_env, contact, law):
     the explicit test)."""
     case, above, mon, err = plate_implicit(tmp_path, foam_env, contact, law)
     assert err < 0.05
+
+
+# ---------------------------------------------------------------------------
+# Volume control: the bordered Newton system (pressure as an unknown)
+# ---------------------------------------------------------------------------
+
+def volume_controlled_case(tmp_path, name, integration, coeffs):
+    """test_membrane_inflation.test_volume_control_past_maximum's case: the
+    neo-Hookean disc (C10 = 1.2e5 Pa) inflated by the volume table
+    0 -> 0.004 m3 over 2 s, held to 2.2 s."""
+    case = implicit_case(tmp_path, name, integration, coeffs, endTime=2.2)
+    props = case / "constant" / "membraneProperties"
+    del FoamFile(props)["pressure"]
+    set_entry(props, "volume", "table ((0 0) (2 0.004) (2.2 0.004))",
+              add=True)
+    card = case / "constant" / "materialProperties"
+    set_entry(card, "C10", "1.2e5", nested=True)
+    set_entry(card, "C01", "0", nested=True)
+    return case
+
+
+def check_volume_control_past_maximum(mon, label):
+    """The bands of test_volume_control_past_maximum (explicit), with the
+    place of the maximum in time (the implicit steps are not uniform)."""
+    p, H, V = mon["pressure"], mon["maxDisplacement"], mon["enclosedVolume"]
+    t = mon["time"]
+    target = np.interp(t, [0, 2, 2.2], [0, 0.004, 0.004])
+    verr = np.max(np.abs(V - target))
+    # the explicit band 1e-3 of the final volume; the constraint row of
+    # the bordered system holds V = V(t) to the Newton tolerance
+    assert verr < 1e-3 * 0.004
+    # a pressure maximum inside the run (30-90% of it), then a fall of
+    # at least 2%
+    imax = np.argmax(p)
+    assert 0.3 * 2.2 < t[imax] < 0.9 * 2.2
+    assert p[-1] < 0.98 * p[imax]
+    # the pressure rises before the maximum and falls after it
+    # the pressure rises before the maximum and falls after it, above
+    # 10% of the maximum: before, the start from rest (the volume rate
+    # jumps to 0.002 m3/s at t = 0, a flat disc without stiffness across
+    # its plane) leaves a decaying oscillation of period 2 dt in the
+    # pressure, Newmark's multiplier of a position constraint (measured
+    # under implicit: down to -88 Pa, 1% of the maximum, gone by 0.1 s)
+    istart = np.argmax(p > 0.1 * p[imax])
+    assert imax - istart > 10
+    assert np.all(np.diff(p[istart: imax + 1]) > 0)
+    assert p.min() > -0.02 * p[imax]
+    assert np.all(np.diff(p[imax:]) < 0.01 * p[imax])
+    Href, Pref = reference_pressure_curve(
+        1.2e5, 0.0, np.linspace(1.02, 3.2, 24))
+    pref = CubicSpline(Href, Pref)
+    assert Href[-1] > H[-1]
+    errs = {}
+    for Hk in [0.05, 0.08, 0.11, H[-1]]:
+        i = np.argmin(np.abs(H - Hk))
+        errs[Hk] = p[i] / pref(H[i]) - 1
+    print(label, "volume error", verr / 0.004, "pressure errors", errs,
+          "max p", p[imax], "at t", t[imax], "reference max", Pref.max(),
+          "final p", p[-1])
+    # 3%: the band of the explicit test (the coarse-mesh error)
+    for Hk, e in errs.items():
+        assert abs(e) < 0.03, (Hk, e)
+    assert p[imax] == pytest.approx(Pref.max(), rel=0.03)
+
+
+@pytest.fixture(scope="module")
+def implicit_volume_control(tmp_path_factory, foam_env):
+    case = volume_controlled_case(
+        tmp_path_factory.mktemp("volume"), "vc", "implicit",
+        "implicitCoeffs { deltaT 0.01; maxDeltaT 0.02; }")
+    log = mesh_and_run(foam_env, case)
+    return case, log, read_monitor(case)
+
+
+def test_volume_control_past_maximum_implicit(implicit_volume_control):
+    """Volume control under implicit (the bordered system): the pressure
+    rises, peaks and falls along the shooting reference p(H) (within the
+    explicit test's 3%), the volume follows its table, and Newton
+    converges in every step, also through the pressure maximum where the
+    tangent at fixed pressure loses its stiffness."""
+    case, log, mon = implicit_volume_control
+    assert "Volume control" in log
+    steps = newton_steps(log)
+    assert steps and all(s[4] for s in steps)
+    its = [s[3] for s in steps]
+    print("implicit volume control:", len(steps), "steps, Newton",
+          np.mean(its), "mean", max(its), "max")
+    check_volume_control_past_maximum(mon, "implicit")
+
+
+def test_volume_control_restart(tmp_path, foam_env,
+                                implicit_volume_control):
+    """The pressure of volume control is restart state (the loads' p):
+    a restart at 1.6 s, past the maximum, takes the uninterrupted run's
+    steps and ends at its pressure within 1e-9 (the state is written at
+    17 digits; the restart repeats the arithmetic up to round-off)."""
+    full, log, mon = implicit_volume_control
+    case = tmp_path / "vcrestart"
+    shutil.copytree(full, case, ignore=shutil.ignore_patterns(
+        "postProcessing", "1.8", "2", "2.2", "log*"))
+    set_entry(case / "system" / "controlDict", "startFrom", "latestTime")
+    log2 = run_app(foam_env, ["membraneFormingFoam"], case).stdout
+    after = [(s[1], s[2]) for s in newton_steps(log) if s[1] > 1.6 + 1e-9]
+    steps2 = [(s[1], s[2]) for s in newton_steps(log2)]
+    assert steps2 == after
+    mon2 = read_monitor_from(case, "1.6")
+    print("volume control restart: p at 2.2 s", mon2["pressure"][-1],
+          mon["pressure"][-1])
+    assert mon2["pressure"][-1] == pytest.approx(mon["pressure"][-1],
+                                                 rel=1e-9)
+
+
+def test_volume_control_past_maximum_quasi_static(tmp_path, foam_env):
+    """The same under quasiStatic after an implicit start to 0.2 s (the
+    flat unstressed disc has no stiffness across its plane): past the
+    maximum the static tangent at fixed pressure is indefinite, the
+    bordered system is not."""
+    case = volume_controlled_case(
+        tmp_path, "vcqs", "((0 implicit) (0.2 quasiStatic))",
+        "implicitCoeffs { deltaT 0.005; maxDeltaT 0.01; }\n"
+        "quasiStaticCoeffs { deltaT 0.01; maxDeltaT 0.02; }")
+    log = mesh_and_run(foam_env, case)
+    steps = newton_steps(log)
+    qs = [s for s in steps if s[0] == "quasiStatic"]
+    assert qs and all(s[4] for s in qs)
+    its = [s[3] for s in qs]
+    print("quasiStatic volume control:", len(qs), "steps, Newton",
+          np.mean(its), "mean", max(its), "max")
+    check_volume_control_past_maximum(read_monitor(case), "quasiStatic")
+
+
+def test_pressure_control_cannot_pass_maximum_implicit(tmp_path, foam_env):
+    """The same disc under pressure control, ramped to 9.5 kPa (above the
+    reference maximum 9.02 kPa): no equilibrium exists above the maximum,
+    the implicit run snaps through (the pole height runs away once the
+    ramp passes the maximum) and stops at minDeltaT keeping the last good
+    time; the volume control above passes the same maximum."""
+    case = implicit_case(tmp_path, "pc", "implicit",
+                         "implicitCoeffs { deltaT 0.01; maxDeltaT 0.02; }",
+                         endTime=2.2)
+    props = case / "constant" / "membraneProperties"
+    set_entry(props, "pressure", "table ((0 0) (2 9500) (2.2 9500))")
+    card = case / "constant" / "materialProperties"
+    set_entry(card, "C10", "1.2e5", nested=True)
+    set_entry(card, "C01", "0", nested=True)
+    log = mesh_and_run(foam_env, case, expect_fail=True)
+    assert "implicitCoeffs/minDeltaT" in log
+    assert "the last good time is" in log
+    mon = read_monitor(case)
+    p, H = mon["pressure"], mon["maxDisplacement"]
+    Href, Pref = reference_pressure_curve(
+        1.2e5, 0.0, np.linspace(1.02, 3.2, 24))
+    # the runaway: beyond the reference curve's largest pole height
+    # (pole stretch 3.2), first reached above the maximum pressure
+    run = np.argmax(H > Href[-1])
+    assert H[run] > Href[-1]
+    print("pressure control: runaway at p", p[run], "reference max",
+          Pref.max(), "last H", H[-1])
+    assert 0.98 * Pref.max() < p[run] < 9500
+    assert H[-1] > 10 * Href[-1]
