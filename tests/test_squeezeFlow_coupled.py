@@ -5,7 +5,8 @@ iterations, and the convergence control of both couplings.
 
 The film is tutorials/squeezeFlowFoam/stefanFilm (Newtonian, mu = 1e4 Pa s,
 L = 20 mm fixed, h from 2 mm): F/W = 8 mu V L^3/h^3 is exact for it (see
-test_squeezeFlow_stefanFilm.py).  Default tier, about 14 s in all (measured 12.1 s for the film).
+test_squeezeFlow_stefanFilm.py).  Default tier, about 32 s in all (measured
+12.1 s for the film, 17 s for the nonIsothermal check).
 """
 
 import re
@@ -17,6 +18,7 @@ import pytest
 from foamlib import FoamFile
 
 from conftest import REPO, run_app
+from formflow.foamcase import set_entry  # noqa: E402
 from formflow.studies import load_dat  # noqa: E402
 
 TUTORIAL = REPO / "tutorials" / "squeezeFlowFoam" / "stefanFilm"
@@ -113,3 +115,63 @@ def test_coupled_parallel_stops(tmp_path, foam_env):
     assert proc.returncode != 0
     assert "serial only" in proc.stdout
     assert "coupling segregated" in proc.stdout
+
+
+NONISO = REPO / "tutorials" / "squeezeFlowFoam" / "nonIsothermal"
+
+
+def nonIsothermal(tmp_path, foam_env, name, reuseFactors, thermal=True):
+    """tutorials/squeezeFlowFoam/nonIsothermal (Cross-WLF, Tait, energy,
+    crystallisation, fibres, vents with air), coupled, 5 steps of 1e-4 s."""
+    case = tmp_path / name
+    shutil.copytree(NONISO, case)
+    shutil.copytree(case / "0.orig", case / "0")
+    f = FoamFile(case / "system" / "fvSolution")
+    f[("PIMPLE", "coupling")] = "coupled"
+    f[("PIMPLE", "nOuterCorrectors")] = 20
+    f[("PIMPLE", "reuseFactors")] = reuseFactors
+    for key in ("p", "pFinal"):
+        f[("relaxationFactors", "fields", key)] = 1
+    for key in ("U", "UFinal"):
+        f[("relaxationFactors", "equations", key)] = 1
+    c = FoamFile(case / "system" / "controlDict")
+    if not thermal:
+        props = case / "constant" / "squeezeFlowProperties"
+        for key in ("thermal", "crystallisation", "fibreOrientation"):
+            set_entry(props, key, "off")
+        del c["functions", "energy"]
+    c["endTime"] = 5.05e-4
+    c["adjustTimeStep"] = False
+    run_app(foam_env, ["blockMesh"], case)
+    run_app(foam_env, ["setFields"], case)
+    log = run_app(foam_env, ["squeezeFlowFoam"], case).stdout
+    outer = [int(n) for _, n in PROGRESS.findall(log)]
+    force = load_dat(case / "postProcessing" / "pressForce" / "0"
+                     / "pressForce.dat")["force"]
+    return log, outer, force
+
+
+def test_coupled_nonIsothermal_converges(tmp_path, foam_env):
+    """nonIsothermal with the coupled solve: every step converged to the
+    tutorial's residualControl (no warning; before reuseFactorsMaxRate the
+    factors of step 1, taken at rest without the flux linearisation,
+    converged at 0.65 an iteration to the cap of 20 and step 2 diverged in
+    the vent air), below the cap (measured 10 12 14 10 10), and the force
+    of each step equal to that of fresh factors at every outer iteration
+    (reuseFactors no, measured 8 12 13 10 10) to 1e-5 relative: both meet
+    max|dp| < 1e-6 of the pressure range, the force is the integral of p
+    (measured agreement 1e-9).  The cooled skin (Cross-WLF) carries more
+    than the isothermal film: at step 5 +4.5 % measured (5135 N against
+    4913 N with thermal off, coupled), at least +2 % demanded.  About
+    15 s."""
+    log, outer, force = nonIsothermal(tmp_path, foam_env, "reuse", True)
+    assert len(outer) == 5, log[-3000:]
+    assert "not converged" not in log, log[-3000:]
+    assert max(outer) < 20, outer
+    log0, outer0, force0 = nonIsothermal(tmp_path, foam_env, "fresh", False)
+    assert "not converged" not in log0, log0[-3000:]
+    assert np.allclose(force, force0, rtol=1e-5, atol=0), (force, force0)
+    log1, outer1, force1 = nonIsothermal(tmp_path, foam_env, "isothermal",
+                                         True, thermal=False)
+    assert "not converged" not in log1, log1[-3000:]
+    assert force[-1] > 1.02*force1[-1], (force[-1], force1[-1])

@@ -69,10 +69,15 @@
         phases.append({&beta1Ptr(), &mixture.rho1(), &mixture.psi1()});
     }
 
+    const bool refactorise =
+        pimple.firstIter() || !reuseFactors
+     || pResidual > reuseFactorsMaxRate*pResidualBefore;
+    const scalar pResidualLast = pResidual;
+
     phi = coupledUp().solve
     (
         UEqn, pEqnComp, phases, phi, tmp<surfaceScalarField>(muf), U, p,
-        pimple.firstIter() || !reuseFactors
+        refactorise
     );
 
     // The convergence measure of the segregated loop
@@ -84,6 +89,7 @@
         pResidual =
             gMax(mag(p.primitiveField() - p.prevIter().primitiveField())())
            /max(max(range, pScale), VSMALL);
+        pResidualBefore = pimple.firstIter() ? GREAT : pResidualLast;
 
         solverPerformance report("coupledUpSolver", p.name());
         report.initialResidual() = pResidual;

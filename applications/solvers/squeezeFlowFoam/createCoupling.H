@@ -31,6 +31,29 @@ const bool reuseFactors
     pimpleDict.getOrDefault<Switch>("reuseFactors", true)
 );
 
+// ... and refactorise at a later outer iteration when the last one reduced
+// the convergence measure by less than a factor reuseFactorsMaxRate
+// (default 0.3): the stale factors' stationary iteration then converges
+// at the rate of the change of the matrix.  Factors from a state at rest
+// (the first step: no flux, so none of the flux linearisation of the
+// compressibilities) converged nonIsothermal's step 1 at 0.65 an
+// iteration to the cap, and the matrix change from the cooled vent air in
+// step 2 diverged
+const scalar reuseFactorsMaxRate
+(
+    pimpleDict.getOrDefault<scalar>("reuseFactorsMaxRate", 0.3)
+);
+if (coupling == "coupled" && reuseFactors)
+{
+    Info<< "coupled: LU factors reused within a step while each outer"
+        << " iteration reduces the residual by reuseFactorsMaxRate "
+        << reuseFactorsMaxRate << nl << endl;
+}
+
+// The convergence measure of the outer iteration before the last
+// (coupled, reuseFactorsMaxRate)
+scalar pResidualBefore = GREAT;
+
 // The tolerance of residualControl p (none: no convergence warning)
 scalar pTolerance = -1;
 if (pimpleDict.isDict("residualControl"))
