@@ -347,6 +347,72 @@ Foam::membraneLaw::facePoint Foam::membraneSheet::lawPoint
 }
 
 
+void Foam::membraneSheet::triangleStrain
+(
+    const label ti,
+    const point& x1,
+    const point& x2,
+    const point& x3,
+    const vector& v1,
+    const vector& v2,
+    const vector& v3,
+    vector& g1,
+    vector& g2,
+    symmTensor2D& C,
+    symmTensor2D& Edot
+) const
+{
+    const FixedList<vector2D, 3>& G = triGrad_[ti];
+
+    g1 = x1*G[0].x() + x2*G[1].x() + x3*G[2].x();
+    g2 = x1*G[0].y() + x2*G[1].y() + x3*G[2].y();
+    C = symmTensor2D(g1 & g1, g1 & g2, g2 & g2);
+
+    const vector gd1 = v1*G[0].x() + v2*G[1].x() + v3*G[2].x();
+    const vector gd2 = v1*G[0].y() + v2*G[1].y() + v3*G[2].y();
+    Edot = symmTensor2D
+    (
+        g1 & gd1,
+        0.5*((g1 & gd2) + (gd1 & g2)),
+        g2 & gd2
+    );
+}
+
+
+void Foam::membraneSheet::addExternalWork
+(
+    const pointField& xOld,
+    const vectorField& fIntOld,
+    const vectorField& fExtOld
+)
+{
+    // The loads on the free nodes, the reactions fInt - fExt on the
+    // clamped ones
+    forAll(x_, i)
+    {
+        const vector dx = x_[i] - xOld[i];
+        if (clamped_[i])
+        {
+            externalWork_ +=
+                0.5*((fIntOld[i] - fExtOld[i] + fInt_[i] - fExt_[i]) & dx);
+        }
+        else if (stuck(i))
+        {
+            // the loads on the node, and the tool's reaction
+            externalWork_ += 0.5*((fExtOld[i] + fExt_[i]) & dx);
+            contact_->addWork
+            (
+                0.5*((fIntOld[i] - fExtOld[i] + fInt_[i] - fExt_[i]) & dx)
+            );
+        }
+        else
+        {
+            externalWork_ += 0.5*((fExtOld[i] + fExt_[i]) & dx);
+        }
+    }
+}
+
+
 void Foam::membraneSheet::calcForces(const scalar t)
 {
     fInt_ = Zero;
@@ -368,24 +434,14 @@ void Foam::membraneSheet::calcForces(const scalar t)
         const point& x2 = x_[tp[1]];
         const point& x3 = x_[tp[2]];
 
-        const vector g1 = x1*G[0].x() + x2*G[1].x() + x3*G[2].x();
-        const vector g2 = x1*G[0].y() + x2*G[1].y() + x3*G[2].y();
-
-        const symmTensor2D C(g1 & g1, g1 & g2, g2 & g2);
-        triC_[ti] = C;
-
         // The law's stress at C and the rate Edot = dC/dt/2
-        const vector& v1 = v_[tp[0]];
-        const vector& v2 = v_[tp[1]];
-        const vector& v3 = v_[tp[2]];
-        const vector gd1 = v1*G[0].x() + v2*G[1].x() + v3*G[2].x();
-        const vector gd2 = v1*G[0].y() + v2*G[1].y() + v3*G[2].y();
-        const symmTensor2D Edot
+        vector g1, g2;
+        symmTensor2D C, Edot;
+        triangleStrain
         (
-            g1 & gd1,
-            0.5*((g1 & gd2) + (gd1 & g2)),
-            g2 & gd2
+            ti, x1, x2, x3, v_[tp[0]], v_[tp[1]], v_[tp[2]], g1, g2, C, Edot
         );
+        triC_[ti] = C;
 
         const scalar w = triWeight_[ti];
         const scalar V0 = w*triA0_[ti]*triH0_[ti];
@@ -803,35 +859,8 @@ void Foam::membraneSheet::evolve(const scalar t, const scalar dt)
     // the half-step velocities of the step
     dissipatedEnergy_ += viscousPower_*dt;
 
-    // External work, trapezoidal rule on the displacements: the loads on
-    // the free nodes, the reactions fInt - fExt on the clamped ones
-    forAll(x_, i)
-    {
-        if (clamped_[i])
-        {
-            externalWork_ +=
-                0.5
-               *((fIntOld[i] - fExtOld[i] + fInt_[i] - fExt_[i])
-               & (x_[i] - xOld[i]));
-        }
-        else if (stuck(i))
-        {
-            // the loads on the node, and the tool's reaction
-            externalWork_ +=
-                0.5*((fExtOld[i] + fExt_[i]) & (x_[i] - xOld[i]));
-            contact_->addWork
-            (
-                0.5
-               *((fIntOld[i] - fExtOld[i] + fInt_[i] - fExt_[i])
-               & (x_[i] - xOld[i]))
-            );
-        }
-        else
-        {
-            externalWork_ +=
-                0.5*((fExtOld[i] + fExt_[i]) & (x_[i] - xOld[i]));
-        }
-    }
+    // External work, trapezoidal rule on the displacements
+    addExternalWork(xOld, fIntOld, fExtOld);
 
     // Kinetic energy and dissipation at t + dt from the half-step state
     kineticEnergy_ = 0;

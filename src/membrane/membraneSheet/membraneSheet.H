@@ -346,6 +346,34 @@ class membraneSheet
         //  volume at the current positions and time t
         void calcForces(const scalar t);
 
+        //- The base vectors g1, g2, the metric C and the rate Edot
+        //  (= dC/dt/2) of triangle ti at node positions x1..x3 and
+        //  velocities v1..v3 (calcForces and triangleForce)
+        void triangleStrain
+        (
+            const label ti,
+            const point& x1,
+            const point& x2,
+            const point& x3,
+            const vector& v1,
+            const vector& v2,
+            const vector& v3,
+            vector& g1,
+            vector& g2,
+            symmTensor2D& C,
+            symmTensor2D& Edot
+        ) const;
+
+        //- Add the external work of a step from xOld to the current
+        //  positions, trapezoidal rule on the forces at both ends (evolve
+        //  and finishImplicitStep)
+        void addExternalWork
+        (
+            const pointField& xOld,
+            const vectorField& fIntOld,
+            const vectorField& fExtOld
+        );
+
         //- Internal minus pressure force [N] of triangle ti at the node
         //  positions x and velocities v of its three nodes
         void triangleForce

@@ -30,18 +30,9 @@ void Foam::membraneSheet::triangleForce
     // The element part of calcForces, at given node states
     const FixedList<vector2D, 3>& G = triGrad_[ti];
 
-    const vector g1 = x[0]*G[0].x() + x[1]*G[1].x() + x[2]*G[2].x();
-    const vector g2 = x[0]*G[0].y() + x[1]*G[1].y() + x[2]*G[2].y();
-    const symmTensor2D C(g1 & g1, g1 & g2, g2 & g2);
-
-    const vector gd1 = v[0]*G[0].x() + v[1]*G[1].x() + v[2]*G[2].x();
-    const vector gd2 = v[0]*G[0].y() + v[1]*G[1].y() + v[2]*G[2].y();
-    const symmTensor2D Edot
-    (
-        g1 & gd1,
-        0.5*((g1 & gd2) + (gd1 & g2)),
-        g2 & gd2
-    );
+    vector g1, g2;
+    symmTensor2D C, Edot;
+    triangleStrain(ti, x[0], x[1], x[2], v[0], v[1], v[2], g1, g2, C, Edot);
 
     const scalar w = triWeight_[ti];
     const scalar V0 = w*triA0_[ti]*triH0_[ti];
@@ -170,28 +161,8 @@ void Foam::membraneSheet::finishImplicitStep
     calcForces(t + dt);
     dissipatedEnergy_ += viscousPower_*dt;
 
-    // External work, trapezoidal rule on the displacements (as evolve)
-    forAll(x_, i)
-    {
-        const vector dx = x_[i] - xOld[i];
-        if (clamped_[i])
-        {
-            externalWork_ +=
-                0.5*((fIntOld[i] - fExtOld[i] + fInt_[i] - fExt_[i]) & dx);
-        }
-        else if (stuck(i))
-        {
-            externalWork_ += 0.5*((fExtOld[i] + fExt_[i]) & dx);
-            contact_->addWork
-            (
-                0.5*((fIntOld[i] - fExtOld[i] + fInt_[i] - fExt_[i]) & dx)
-            );
-        }
-        else
-        {
-            externalWork_ += 0.5*((fExtOld[i] + fExt_[i]) & dx);
-        }
-    }
+    // External work, trapezoidal rule on the displacements
+    addExternalWork(xOld, fIntOld, fExtOld);
 
     kineticEnergy_ = 0;
     forAll(x_, i)
