@@ -35,7 +35,8 @@ from formflow.foamcase import get_entry, set_entry  # noqa: E402
 from formflow.membraneReference import (H0, reference_pole_height,  # noqa: E402
                                         reference_pressure_curve)
 from scipy.interpolate import CubicSpline
-from test_membrane_inflation import (copy_tutorial, mesh_and_run,  # noqa: E402
+from test_membrane_inflation import (copy_tutorial,  # noqa: E402
+                                     energy_balance_error, mesh_and_run,
                                      pole_height_errors, read_monitor)
 
 NEWTON_RE = re.compile(
@@ -96,11 +97,9 @@ def test_implicit_inflation_pole_height(implicit_inflation):
 
 def test_implicit_inflation_energy_balance(implicit_inflation):
     case, log, mon = implicit_inflation
-    W = mon["externalWork"]
-    balance = (mon["internalEnergy"] + mon["kineticEnergy"]
-               + mon["dissipatedEnergy"] - mon["contactWork"])
-    err = np.max(np.abs(W - balance)) / W[-1]
+    err = energy_balance_error(mon, final=True)
     print("implicit energy balance error", err)
+    W = mon["externalWork"]
     # 2%, as the explicit scheme (issue 4); average acceleration adds no
     # numerical dissipation of its own for a linear system
     assert err < 0.02
@@ -385,10 +384,7 @@ def plate_implicit(tmp_path, foam_env, contact, law):
                                  / "points"), dtype=float)
     above = pts[:, 2].max() - zPlate
     mon = read_monitor(case)
-    W = mon["externalWork"] + mon["contactWork"]
-    balance = (mon["internalEnergy"] + mon["kineticEnergy"]
-               + mon["dissipatedEnergy"])
-    err = np.max(np.abs(W - balance)) / np.max(np.abs(W))
+    err = energy_balance_error(mon)
     print(contact, law, "highest point above the plate", above,
           "energy balance error", err)
     return case, above, mon, err

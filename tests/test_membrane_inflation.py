@@ -74,6 +74,16 @@ def read_monitor(case):
                     / "membrane.dat")
 
 
+def energy_balance_error(mon, final=False):
+    """The largest |W_ext + W_contact - (U + K + D)| of a run's monitor,
+    relative to the largest |W_ext + W_contact| (final: to its last value)."""
+    W = mon["externalWork"] + mon["contactWork"]
+    balance = (mon["internalEnergy"] + mon["kineticEnergy"]
+               + mon["dissipatedEnergy"])
+    scale = W[-1] if final else np.max(np.abs(W))
+    return np.max(np.abs(W - balance)) / scale
+
+
 def polygon_area(p):
     """Area of a (possibly non-planar) polygon: magnitude of the vector
     area about its centroid."""
@@ -222,11 +232,9 @@ def test_inflation_pictures(inflation):
 
 def test_inflation_energy_balance(inflation):
     case, log, mon = inflation
-    W = mon["externalWork"]
-    balance = (mon["internalEnergy"] + mon["kineticEnergy"]
-               + mon["dissipatedEnergy"] - mon["contactWork"])
-    err = np.max(np.abs(W - balance)) / W[-1]
+    err = energy_balance_error(mon, final=True)
     print("energy balance error", err)
+    W = mon["externalWork"]
     # issue 4: W_ext = U + K + D within 2% (of the final work)
     assert err < 0.02
     # damping dissipated a share (measured 2.1%) far above the balance
@@ -705,10 +713,7 @@ def test_contact_plate(tmp_path, foam_env, law):
     assert pts[:, 2].max() <= zPlate + 1e-9
     mon = read_monitor(case)
     assert mon["contactFraction"][-1] > 0.2
-    W = mon["externalWork"] + mon["contactWork"]
-    balance = (mon["internalEnergy"] + mon["kineticEnergy"]
-               + mon["dissipatedEnergy"])
-    err = np.max(np.abs(W - balance)) / np.max(np.abs(W))
+    err = energy_balance_error(mon)
     print(law, "energy balance error", err)
     # nodes arriving on the plate at speed: 5% (measured 2.4-2.7%)
     assert err < 0.05
@@ -744,10 +749,7 @@ def test_cup_forming_tutorial(tmp_path, foam_env):
     assert np.max(x[:, 2]) <= top + 1e-8
     mon = read_monitor(case)
     assert mon["contactFraction"][-1] > 0.5
-    W = mon["externalWork"] + mon["contactWork"]
-    balance = (mon["internalEnergy"] + mon["kineticEnergy"]
-               + mon["dissipatedEnergy"])
-    err = np.max(np.abs(W - balance)) / W[-1]
+    err = energy_balance_error(mon, final=True)
     print("cup energy balance error", err)
     from conftest import plot_tutorial
     plot_tutorial(foam_env, "energy", case)     # issue 12: the picture
@@ -825,10 +827,7 @@ def test_moving_plug_contact_laws(tmp_path, foam_env):
         zTop = zPlug0 + travel + 0.001
         assert np.all(x[over, 2] >= zTop - 1e-9), law
         mon = read_monitor(case)
-        W = mon["externalWork"] + mon["contactWork"]
-        balance = (mon["internalEnergy"] + mon["kineticEnergy"]
-                   + mon["dissipatedEnergy"])
-        err = np.max(np.abs(W - balance)) / np.max(np.abs(W))
+        err = energy_balance_error(mon)
         print(law, "energy balance error", err)
         assert err < 0.05
         # faces wholly over the plug (centres within 1.5 cm of the axis)
