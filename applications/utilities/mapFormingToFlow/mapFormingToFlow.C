@@ -26,6 +26,12 @@ Description
 
         mapFormingToFlow <formingCase> [-sourceTime <time> | -latestTime]
             [-subdivision N] [-sheet <file>] [-writeSheet <file>]
+            [-parallel]
+
+    With -parallel (a decomposed flow case) every rank reads the whole
+    sheet and maps its own cells; the sheet's volume outside the mesh and
+    the mapped volume are of the whole mesh, so the result is the serial
+    map's, cell by cell.
 
     It reads <formingCase>/postProcessing/sheet/<time>/sheet.vtk (or the
     <time>/sheet.vtk of earlier versions; default: the latest time of
@@ -296,7 +302,6 @@ int main(int argc, char *argv[])
         "Map a formed sheet (sheet.vtk of a forming case) onto the flow"
         " mesh: alpha.melt, T, theta, A and Emolten at the start time"
     );
-    argList::noParallel();
     argList::noMandatoryArgs();
     argList::addArgument("formingCase");
     argList::addOption
@@ -401,11 +406,12 @@ int main(int argc, char *argv[])
     // cost less)
     const scalar maxSamples =
         formFlow::readBoundedCoeff(mapDict, "maxSamples", 1, 1e15, 1e9);
-    const scalar nSamplesTotal = scalar(mesh.nCells())*pow3(scalar(N));
+    const label nCellsTotal = returnReduce(mesh.nCells(), sumOp<label>());
+    const scalar nSamplesTotal = scalar(nCellsTotal)*pow3(scalar(N));
     if (nSamplesTotal > maxSamples)
     {
         FatalErrorInFunction
-            << "subdivision " << N << " on " << mesh.nCells()
+            << "subdivision " << N << " on " << nCellsTotal
             << " cells is " << nSamplesTotal << " samples, more than"
             << " maxSamples " << maxSamples << " of " << mapDict.objectPath()
             << " (about half an hour on one core at the measured 5e5 to"
@@ -482,14 +488,22 @@ int main(int argc, char *argv[])
     const formingSheetSearch search(sheet, interpolation == "linear");
     const scalar sheetVolume = sheet.volume();
 
-    // Sheet parts outside the flow mesh
+    // Sheet parts outside the flow mesh: outside every rank's part of it
     {
         meshSearch ms(mesh);
         const pointField centres(sheet.faceCentres());
+        labelList centreFound(centres.size(), 0);
+        forAll(centres, facei)
+        {
+            centreFound[facei] = (ms.findCell(centres[facei]) >= 0);
+        }
+        Pstream::listCombineGather(centreFound, maxEqOp<label>());
+        Pstream::listCombineScatter(centreFound);
+
         label nOutside = 0;
         forAll(centres, facei)
         {
-            if (ms.findCell(centres[facei]) < 0)
+            if (!centreFound[facei])
             {
                 if (nOutside < 10)
                 {
@@ -516,8 +530,7 @@ int main(int argc, char *argv[])
         const pointField& sp = sheet.points();
         const faceList& sf = sheet.faces();
         const vectorField normals(sheet.faceNormals());
-        scalar outsideVolume = 0;
-        scalar sampledVolume = 0;
+        DynamicList<label> found;
         forAll(sf, facei)
         {
             const face& f = sf[facei];
@@ -526,11 +539,35 @@ int main(int argc, char *argv[])
             for (label k = 1; k + 1 < f.size(); ++k)
             {
                 const triPointRef tri(sp[f[0]], sp[f[k]], sp[f[k + 1]]);
-                const scalar v = tri.mag()*h/3;
                 for (const scalar zeta : zetas)
                 {
+                    found.append
+                    (
+                        ms.findCell(tri.centre() + zeta*normals[facei]) >= 0
+                    );
+                }
+            }
+        }
+        labelList sampleFound(std::move(found));
+        Pstream::listCombineGather(sampleFound, maxEqOp<label>());
+        Pstream::listCombineScatter(sampleFound);
+
+        // The volumes summed in the same order on every rank
+        scalar outsideVolume = 0;
+        scalar sampledVolume = 0;
+        label samplei = 0;
+        forAll(sf, facei)
+        {
+            const face& f = sf[facei];
+            const scalar h = sheet.h()[facei];
+            for (label k = 1; k + 1 < f.size(); ++k)
+            {
+                const triPointRef tri(sp[f[0]], sp[f[k]], sp[f[k + 1]]);
+                const scalar v = tri.mag()*h/3;
+                for (label layer = 0; layer < 3; ++layer)
+                {
                     sampledVolume += v;
-                    if (ms.findCell(tri.centre() + zeta*normals[facei]) < 0)
+                    if (!sampleFound[samplei++])
                     {
                         outsideVolume += v;
                     }
@@ -701,8 +738,9 @@ int main(int argc, char *argv[])
         if (hasEmolten) Emolten[celli] = sumE/sumW;
     }
 
-    const scalar meltVolume = sum(alpha*V);
-    Info<< nl << "Mapped " << nSheetCells << " of " << mesh.nCells()
+    const scalar meltVolume = gSum(alpha*V);
+    reduce(nSheetCells, sumOp<label>());
+    Info<< nl << "Mapped " << nSheetCells << " of " << nCellsTotal
         << " cells with " << N << "^3 samples each" << nl
         << "    sheet volume       " << sheetVolume << " m3" << nl
         << "    mapped melt volume " << meltVolume << " m3" << nl
@@ -771,7 +809,7 @@ int main(int argc, char *argv[])
     if (EFld.valid()) EFld->write();
 
     fileName copyFile;
-    if (args.readIfPresent("writeSheet", copyFile))
+    if (args.readIfPresent("writeSheet", copyFile) && Pstream::master())
     {
         sheet.write(copyFile.expand());
         Info<< "    sheet written to " << copyFile << endl;
