@@ -29,7 +29,7 @@ def test_grouped_by_solver():
     top = sorted(p.name for p in TUT.iterdir() if p.is_dir())
     assert top == sorted(GROUPS)
     assert "processChains/hatSection" in cases()
-    assert len(cases()) == 12, cases()
+    assert len(cases()) == 13, cases()      # 12 + boxTray (issue 19)
 
 
 def test_readme_lists_every_case():

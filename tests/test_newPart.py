@@ -1,0 +1,159 @@
+"""scripts/newPart and the boxTray process chain (issue 19).
+
+Default tier (about 10 s): newPart on tutorials/processChains/boxTray
+(its STL files, its system/newPartDict): the flow mesh passes checkMesh,
+its volume (writeCellVolumes) equals the cavity of the tray's design at
+the end of forming within 2e-4 (reference: the midpoint rule on a 0.1 mm
+grid of the design's height fields, whose own error is below 1e-4: the
+walls' kinks fall on its cell edges or cut few cells), the press table
+starts at rest and ends squeezeStroke above closure, and bad input stops
+with the file and the entry named, nothing of the user's overwritten.
+
+Slow tier (--full, about 3 min): the tutorial's Allrun (newPart, forming,
+mapping, flow, partExport, plotPart): mapped melt volume within 1 % of
+the sheet volume (the issue's band), fill fraction between the start's
+and 1, T within the tool and blank temperatures, X in [0, 1], the
+exported part's volume against the melt volume.
+"""
+
+import json
+import pathlib
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from conftest import REPO, run_app
+
+from formflow import foamcase  # noqa: E402
+
+TUTORIAL = REPO / "tutorials" / "processChains" / "boxTray"
+NEW_PART = REPO / "scripts" / "newPart"
+
+# The tray's design (the STL files were made from it once): plateau
+# half-sizes a, b, height H, 45 deg walls, upper tool its offset by t
+H, A, B, T = 10e-3, 30e-3, 15e-3, 3.75e-3
+LX, LY = 60e-3, 40e-3
+
+
+def z_lower(x, y):
+    return np.maximum(0, H - np.maximum(np.maximum(abs(x) - A, abs(y) - B),
+                                        0))
+
+
+def z_upper(x, y):
+    return np.maximum(T, np.minimum(H + T, H + T*np.sqrt(2)
+                                    - np.maximum(abs(x) - A, abs(y) - B)))
+
+
+def cavity_volume(stroke, n=1200):
+    x = (np.arange(n) + 0.5)/n*2*LX - LX
+    y = (np.arange(n*LY//LX) + 0.5)/(n*LY//LX)*2*LY - LY
+    X, Y = np.meshgrid(x, y)
+    dA = (2*LX/n)*(2*LY/len(y))
+    return float(np.sum(z_upper(X, Y) + stroke - z_lower(X, Y))*dA)
+
+
+def new_part(env, top, check=True):
+    return run_app(env, [sys.executable, str(NEW_PART), "-case", str(top)],
+                   top, log="log.newPart", check=check)
+
+
+@pytest.fixture(scope="module")
+def tray(tmp_path_factory, foam_env):
+    top = tmp_path_factory.mktemp("newPart") / "boxTray"
+    shutil.copytree(TUTORIAL, top)
+    new_part(foam_env, top)
+    return top
+
+
+def test_flow_mesh_is_the_cavity(tray, foam_env):
+    flow = tray / "flow"
+    assert "Mesh OK." in (flow / "log.checkMesh").read_text()
+    stroke = 5e-4
+    t0 = "0.8"
+    shutil.copytree(flow / "0.orig", flow / t0)
+    run_app(foam_env, ["postProcess", "-func", "writeCellVolumes", "-time",
+                       t0], flow, log="log.writeCellVolumes")
+    V = foamcase.read_internal(flow / t0 / "V")
+    assert len(V) == 1120*4
+    ref = cavity_volume(stroke)
+    assert np.sum(V) == pytest.approx(ref, rel=2e-4)
+    b = foamcase.read_list(flow / "constant" / "polyMesh" / "boundary")
+    assert set(b) == {"lowerWall", "upperWall", "ventXmin", "ventXmax",
+                      "rim"}
+    # the vents are the x ends of the rim: 20 faces along y x 4 layers
+    assert int(b["ventXmin"]["nFaces"]) == int(b["ventXmax"]["nFaces"]) \
+        == 20*4
+    pp = flow / "constant" / "pressProperties"
+    assert float(foamcase.get_entry(pp, "finalGap")) == pytest.approx(T)
+
+
+def test_press_table_and_tools(tray):
+    f = tray / "forming"
+    text = (f / "constant" / "pressDisplacement").read_text()
+    rows = [r.strip() for r in text[text.index("(\n") + 2:].splitlines()
+            if r.strip().startswith("(")]
+    t = [float(r.strip("()").split()[0]) for r in rows]
+    z = [float(r.replace("(", " ").replace(")", " ").split()[-1])
+         for r in rows]
+    assert z[0] == 0 and z[1] == 0 and t[1] == pytest.approx(0.2)
+    k = t.index(min(t, key=lambda v: abs(v - 0.8)))
+    # at the end of forming the upper tool is the stroke above closure:
+    # its lowest point (T above the flange when closed) at T + stroke
+    lowest = None
+    for line in (f / "constant" / "triSurface" / "upper.stl").read_text() \
+            .splitlines():
+        if line.strip().startswith("vertex"):
+            zz = float(line.split()[3])
+            lowest = zz if lowest is None else min(lowest, zz)
+    assert lowest + z[k] == pytest.approx(T + 5e-4, abs=1e-9)
+    mp = (f / "constant" / "membraneProperties").read_text()
+    assert "planeStrainDirection" not in mp.split("// fine")[0] \
+        .replace("// Plane strain", "")
+
+
+def test_bad_input(tmp_path, foam_env):
+    top = tmp_path / "part"
+    shutil.copytree(TUTORIAL, top)
+    d = top / "system" / "newPartDict"
+    text = d.read_text()
+    # a missing entry
+    d.write_text(text.replace("thickness   0.004;", ""))
+    p = new_part(foam_env, top, check=False)
+    assert p.returncode != 0
+    assert "newPartDict: entry blank/thickness missing" in p.stdout
+    # a missing STL file
+    d.write_text(text.replace("cad/upperTool.stl", "cad/nothere.stl"))
+    p = new_part(foam_env, top, check=False)
+    assert p.returncode != 0 and "entry tools/upper: no file" in p.stdout \
+        and "nothere.stl" in p.stdout
+    # the user's own forming/ is not overwritten
+    d.write_text(text)
+    (top / "forming").mkdir()
+    (top / "forming" / "mine").write_text("keep")
+    p = new_part(foam_env, top, check=False)
+    assert p.returncode != 0 and "not overwritten" in p.stdout
+    assert (top / "forming" / "mine").read_text() == "keep"
+    assert not (top / "flow").exists()
+
+
+@pytest.mark.slow
+def test_boxTray_chain(tmp_path, foam_env):
+    top = tmp_path / "boxTray"
+    shutil.copytree(TUTORIAL, top)
+    run_app(foam_env, ["./Allrun"], top, timeout=3600)
+    s = json.loads((top / "results" / "summary.json").read_text())
+    assert abs(s["mappedVolumeRelDiff"]) < 0.01
+    # fill: the sheet's share of the cavity at 0.8 s, then more as the
+    # cavity closes, at most full
+    assert 0.5 < s["fillFractionStart"] < s["fillFractionEnd"] <= 1.0
+    assert 423.15 - 1 < s["Tmin"] < s["Tmax"] < 560.45 + 1
+    assert 0 <= s["Xmax"] <= 1
+    assert abs(s["meltMassRelChange"]) < 0.01
+    assert 1/3 - 1e-6 <= s["lambda1Max"] <= 1 + 1e-6
+    for f in ("part_formed.inp", "part_squeezed.inp", "part_squeezed.vtu",
+              "pressForce.png", "fillFraction.png", "part_top.png"):
+        assert (top / "results" / f).is_file(), f
