@@ -154,6 +154,17 @@ def test_boxTray_chain(tmp_path, foam_env):
     assert 0 <= s["Xmax"] <= 1
     assert abs(s["meltMassRelChange"]) < 0.01
     assert 1/3 - 1e-6 <= s["lambda1Max"] <= 1 + 1e-6
+    # the squeezed part's shell holds the melt of its columns (fill above
+    # 0.5): at most the mapped melt, and the columns at the melt front
+    # that are dropped hold a few per cent of it
+    from formflow import shellExport
+    r = shellExport.read_inp(top / "results" / "part_squeezed.inp")
+    Vshell = np.sum(shellExport.face_areas(r["points"], r["faces"])
+                    * r["thickness"])
+    flow = top / "flow"
+    Vmelt = np.sum(foamcase.read_internal(flow / "1.7" / "V")
+                   * foamcase.read_internal(flow / "1.7" / "alpha.melt"))
+    assert 0.9*Vmelt < Vshell <= Vmelt*(1 + 1e-6)
     for f in ("part_formed.inp", "part_squeezed.inp", "part_squeezed.vtu",
               "pressForce.png", "fillFraction.png", "part_top.png"):
         assert (top / "results" / f).is_file(), f
