@@ -168,3 +168,66 @@ def test_boxTray_chain(tmp_path, foam_env):
     for f in ("part_formed.inp", "part_squeezed.inp", "part_squeezed.vtu",
               "pressForce.png", "fillFraction.png", "part_top.png"):
         assert (top / "results" / f).is_file(), f
+
+
+def test_partExport_of_a_flow_case(tray, foam_env, tmp_path):
+    """partExport --flow on the tray's cavity with a known melt: the lower
+    half of every column (the cells below the middle surface) full, T, X
+    and A uniform.  Each element's thickness is then the lower half's
+    volume over the tool face's area, 0.5 mean(vertical gap at its three
+    points) |n_z| (a prism with vertical edges over a plane triangle, the
+    gap linear on it), from the design's height fields; the nodes lie
+    half-way between the tools; axis 1 is x projected onto the element.
+    Tolerances: the mesh and the STL hold the points to 9-12 digits."""
+    flow = tmp_path / "flow"
+    shutil.copytree(tray / "flow", flow)
+    t = "1.7"
+    shutil.copytree(flow / "0.orig", flow / t)
+    for func in ("writeCellCentres", "writeCellVolumes"):
+        run_app(foam_env, ["postProcess", "-func", func, "-time", t], flow,
+                log="log." + func)
+    C = foamcase.read_internal(flow / t / "C")
+    stroke = 5e-4
+    zmid = 0.5*(z_lower(C[:, 0], C[:, 1]) + z_upper(C[:, 0], C[:, 1])
+                + stroke)
+    alpha = (C[:, 2] < zmid).astype(float)
+    assert alpha.sum() == len(C)//2
+    a = flow / t / "alpha.melt"
+    text = a.read_text().replace(
+        "internalField   uniform 0;",
+        "internalField   nonuniform List<scalar> %d\n(\n%s\n);"
+        % (len(alpha), "\n".join("%g" % v for v in alpha)))
+    a.write_text(text)
+    for name, cls, value in (("X", "volScalarField", "0.25"),
+                             ("A", "volSymmTensorField",
+                              "(0.7 0 0 0.2 0 0.1)")):
+        (flow / t / name).write_text(
+            "FoamFile { version 2.0; format ascii; class %s; object %s; }\n"
+            "dimensions [0 0 0 0 0 0 0];\ninternalField uniform %s;\n"
+            "boundaryField { \".*\" { type zeroGradient; } }\n"
+            % (cls, name, value))
+    proc = run_app(foam_env, [sys.executable, str(REPO / "scripts" /
+                                                  "partExport"),
+                              "--flow", str(flow), "--time", t, "--minFill",
+                              "0.4", "-o", str(tmp_path / "sq.inp")],
+                   tmp_path, log="log.partExport")
+    assert "1120 elements" in proc.stdout
+    from formflow import shellExport
+    r = shellExport.read_inp(tmp_path / "sq.inp")
+    p = r["points"]
+    np.testing.assert_allclose(
+        p[:, 2], 0.5*(z_lower(p[:, 0], p[:, 1]) + z_upper(p[:, 0], p[:, 1])
+                      + stroke), atol=1e-9)
+    # the tool face under each element: the nodes less half the gap
+    gv = z_upper(p[:, 0], p[:, 1]) + stroke - z_lower(p[:, 0], p[:, 1])
+    base = p.copy()
+    base[:, 2] = z_lower(p[:, 0], p[:, 1])
+    n = shellExport.face_normals(base, r["faces"])
+    href = np.array([0.5*gv[f].mean() for f in r["faces"]])*np.abs(n[:, 2])
+    np.testing.assert_allclose(r["thickness"], href, rtol=1e-6)
+    np.testing.assert_allclose(r["data"]["X"], 0.25, rtol=1e-9)
+    np.testing.assert_allclose(r["data"]["T"], 423.15, rtol=1e-9)
+    nm = shellExport.face_normals(p, r["faces"])
+    x = np.array([1.0, 0, 0]) - np.outer(nm[:, 0], [1.0, 1, 1])*nm
+    x /= np.linalg.norm(x, axis=1)[:, None]
+    assert np.abs(np.sum(r["axis1"]*x, axis=1)).min() > 1 - 1e-8

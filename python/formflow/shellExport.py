@@ -103,7 +103,7 @@ def _mesh(case, time):
 
 
 def shell_from_flow(case, time, lower="lowerWall", gap_direction=(0, 0, 1),
-                    min_fill=0.5):
+                    min_fill=0.5, upper="upperWall"):
     """The squeezed part of a flow case whose cells stand in columns along
     gap_direction on the faces of the lower tool patch (the cavity of
     scripts/newPart: extrudeMesh of the lower tool surface along the
@@ -132,7 +132,6 @@ def shell_from_flow(case, time, lower="lowerWall", gap_direction=(0, 0, 1),
         lf = [list(reversed(f)) for f in lf]
         normals = -normals
     area = face_areas(points, lf)
-    proj = area*np.abs(normals @ e)
     centres = np.array([points[f].mean(axis=0) for f in lf])
     C = foamcase.read_internal(tdir / "C")
     V = foamcase.read_internal(tdir / "V")
@@ -144,7 +143,6 @@ def shell_from_flow(case, time, lower="lowerWall", gap_direction=(0, 0, 1),
     Vcol = np.bincount(col, V, size)
     m = np.clip(alpha, 0, 1)*V
     Mcol = np.bincount(col, m, size)
-    gap = Vcol/np.maximum(proj, 1e-300)
     fill = Mcol/np.maximum(Vcol, 1e-300)
     keep = np.nonzero(fill > min_fill)[0]
     if len(keep) == 0:
@@ -162,15 +160,19 @@ def shell_from_flow(case, time, lower="lowerWall", gap_direction=(0, 0, 1),
         data["A"] = np.stack([np.bincount(col, m*A[:, k], size)
                               for k in range(6)], axis=1) \
             / np.maximum(Mcol, 1e-300)[:, None]
-    # mid-surface: each point half the local cavity height along e
+    # mid-surface: each point half-way to the upper tool's point above it
+    # (the columns stand along e, so the two lie on one line along e)
     used = sorted({p for i in keep for p in lf[i]})
-    half = np.zeros(len(points))
-    cnt = np.zeros(len(points))
-    for i in keep:
-        half[lf[i]] += 0.5*gap[i]
-        cnt[lf[i]] += 1
+    if upper not in boundary:
+        raise ValueError("%s: no patch %s (patches %s)"
+                         % (case, upper, " ".join(boundary)))
+    us, un = int(boundary[upper]["startFace"]), \
+        int(boundary[upper]["nFaces"])
+    upts = sorted({p for i in range(us, us + un) for p in faces_all[i]})
+    j = cKDTree(planar(points[upts])).query(planar(points[used]))[1]
+    height = (points[upts][j] - points[used]) @ e
     renum = {p: k for k, p in enumerate(used)}
-    mid = np.array([points[p] + e*half[p]/cnt[p] for p in used])
+    mid = points[used] + 0.5*np.outer(height, e)
     faces = [[renum[p] for p in lf[i]] for i in keep]
     out = {k: v[keep] for k, v in data.items()}
     out["fill"] = fill[keep]
