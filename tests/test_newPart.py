@@ -130,6 +130,13 @@ def test_bad_input(tmp_path, foam_env):
     p = new_part(foam_env, top, check=False)
     assert p.returncode != 0 and "entry tools/upper: no file" in p.stdout \
         and "nothere.stl" in p.stdout
+    # a missing material card, an outline that is not a quadrilateral
+    d.write_text(text.replace("etc/materials/PA6GF47", "etc/materials/none"))
+    p = new_part(foam_env, top, check=False)
+    assert p.returncode != 0 and "entry material: no file" in p.stdout
+    d.write_text(text.replace("(-0.05 0.035));", "(-0.05 0.035) (-0.06 0));"))
+    p = new_part(foam_env, top, check=False)
+    assert p.returncode != 0 and "entry blank/outline: 5 points" in p.stdout
     # the user's own forming/ is not overwritten
     d.write_text(text)
     (top / "forming").mkdir()
