@@ -17,9 +17,7 @@ exported part's volume against the melt volume.
 """
 
 import json
-import pathlib
 import shutil
-import subprocess
 import sys
 
 import numpy as np

@@ -12,7 +12,6 @@ that the volume sum(h area) is kept and the axes lie in the elements.
 Default tier, about 5 s.
 """
 
-import pathlib
 import subprocess
 import sys
 
@@ -114,8 +113,9 @@ def test_inp_round_trip_thickness_and_orientation(tmp_path):
     v = meshio.read(tmp_path / "part.vtu")
     order = [i for i, f in enumerate(faces) if len(f) == 4] + \
         [i for i, f in enumerate(faces) if len(f) == 3]
+    # (the sheet file holds 12 digits: %.12g)
     np.testing.assert_allclose(np.concatenate(v.cell_data["h"]),
-                               data["h"][order], rtol=1e-10)  # sheet file: %.12g
+                               data["h"][order], rtol=1e-10)
 
 
 def test_hat_formed_sheet_volume_and_axes(tmp_path):
