@@ -236,3 +236,44 @@ def test_partExport_of_a_flow_case(tray, foam_env, tmp_path):
     x = np.array([1.0, 0, 0]) - np.outer(nm[:, 0], [1.0, 1, 1])*nm
     x /= np.linalg.norm(x, axis=1)[:, None]
     assert np.abs(np.sum(r["axis1"]*x, axis=1)).min() > 1 - 1e-8
+
+
+def test_blank_from_an_stl(tmp_path, foam_env):
+    """blank/surface: a flat 16-sided blank (an STL in mm, 112 triangles)
+    instead of the quadrilateral outline: the one-cell mesh passes
+    checkMesh, its sheet patch is the STL's triangles, and the sheet's
+    volume (sum of the prism volumes) is the polygon's area times h0."""
+    top = tmp_path / "part"
+    shutil.copytree(TUTORIAL, top)
+    n, R = 16, [0.0, 12.0, 24.0, 36.0, 45.0]
+
+    def pt(r, k):
+        a = 2*np.pi*k/n
+        return (1.2*r*np.cos(a), 0.8*r*np.sin(a), 7.0)
+    rows = ["solid blank"]
+    for i in range(len(R) - 1):
+        for k in range(n):
+            a, b = pt(R[i], k), pt(R[i], k + 1)
+            c, d = pt(R[i + 1], k), pt(R[i + 1], k + 1)
+            for tri in ([(a, c, d)] if i == 0 else [(a, c, d), (a, d, b)]):
+                rows += [" facet normal 0 0 1", "  outer loop"]
+                rows += ["   vertex %.9g %.9g %.9g" % v for v in tri]
+                rows += ["  endloop", " endfacet"]
+    rows.append("endsolid blank")
+    (top / "cad" / "blank.stl").write_text("\n".join(rows) + "\n")
+    d = top / "system" / "newPartDict"
+    text = d.read_text()
+    start = text.index("    outline")
+    d.write_text(text[:start] + '    surface     "cad/blank.stl";\n'
+                 + text[text.index("\n", start) + 1:])
+    new_part(foam_env, top)
+    f = top / "forming"
+    b = foamcase.read_list(f / "constant" / "polyMesh" / "boundary")
+    assert int(b["sheet"]["nFaces"]) == 112
+    run_app(foam_env, ["checkMesh"], f)
+    assert "Mesh OK." in (f / "log.checkMesh").read_text()
+    run_app(foam_env, ["postProcess", "-func", "writeCellVolumes", "-time",
+                       "0"], f, log="log.writeCellVolumes")
+    V = foamcase.read_internal(f / "0" / "V")
+    area = 0.5*n*np.sin(2*np.pi/n)*(1.2*45e-3)*(0.8*45e-3)
+    assert np.sum(V) == pytest.approx(area*4e-3, rel=1e-6)
