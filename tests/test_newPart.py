@@ -108,9 +108,13 @@ def test_press_table_and_tools(tray):
             zz = float(line.split()[3])
             lowest = zz if lowest is None else min(lowest, zz)
     assert lowest + z[k] == pytest.approx(T + 5e-4, abs=1e-9)
-    mp = (f / "constant" / "membraneProperties").read_text()
-    assert "planeStrainDirection" not in mp.split("// fine")[0] \
-        .replace("// Plane strain", "")
+    # the 3D part: the template's plane-strain entry removed, the tool
+    # temperatures set
+    from foamlib import FoamFile
+    mp = FoamFile(f / "constant" / "membraneProperties")
+    assert "planeStrainDirection" not in mp
+    assert float(mp["tools"]["upper"]["T"]) == pytest.approx(423.15)
+    assert float(mp["T"]) == pytest.approx(560.45)
 
 
 def test_bad_input(tmp_path, foam_env):
