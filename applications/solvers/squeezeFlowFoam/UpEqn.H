@@ -43,24 +43,33 @@
         }
     }
 
-    // The phases' beta_i = alpha_i/rho_i and rho_i of the convective part
-    // of the compressibilities (linearised in the block solve); the air's
-    // beta from its matrix's implicit part, alpha2c psi2/rho2 V/dt (Euler),
-    // which holds the share of the air that is compressible; psi_i
+    // The phases of the convective part of the compressibilities
+    // (linearised in the block solve), each as beta_i (r_Up - r_X) per unit
+    // flux with d r/dp = psi_r.  The air's is its pressure part only,
+    // alpha2c (p_Up - p_X)/p_X (meltAirMixture::airCompressibility, the
+    // thermal part on the energy equation's flux): beta = alpha2c/p, r = p,
+    // psi_r = 1, alpha2c from the matrix's implicit part alpha2c psi2/rho2
+    // V/dt (Euler), which holds the share of the air that is compressible
     volScalarField beta2
     (
         IOobject("beta.air", runTime.timeName(), mesh),
         mesh,
-        dimensionedScalar(dimVolume/dimMass, Zero)
+        dimensionedScalar(dimless/dimPressure, Zero)
     );
     beta2.primitiveFieldRef() =
-        pEqnComp2().diag()
-       /(mesh.V().field()*mixture.psi2().primitiveField()*rDeltaT.value());
-
-    List<coupledUpSolver::phase> phases
+        pEqnComp2().diag()*mixture.rho2().primitiveField()
+       /(
+            mesh.V().field()*mixture.psi2().primitiveField()*rDeltaT.value()
+           *max(p.primitiveField(), SMALL)
+        );
+    const volScalarField onePsi
     (
-        1, {&beta2, &mixture.rho2(), &mixture.psi2()}
+        IOobject("one.air", runTime.timeName(), mesh),
+        mesh,
+        dimensionedScalar("one", dimless, 1.0)
     );
+
+    List<coupledUpSolver::phase> phases(1, {&beta2, &p, &onePsi});
 
     autoPtr<volScalarField> beta1Ptr;
     if (pEqnComp1.valid())
@@ -116,6 +125,17 @@
         (
             mag(fvc::div(phi)().primitiveField() + mixtureDilatation)
         );
+        if (err.size())
+        {
+            // ... and where (the air near a vent: its density, old and new)
+            const label ce = findMax(err);
+            Info<< "    largest at " << mesh.C()[ce] << ": alpha "
+                << alpha1[ce] << ", T " << T[ce] << ", rho.air "
+                << mixture.rho2()[ce] << " (old "
+                << mixture.rho2().oldTime()[ce] << "), div(phi) "
+                << fvc::div(phi)()[ce] << ", dilatation "
+                << mixtureDilatation[ce] << " 1/s" << endl;
+        }
         Info<< "coupledUpSolver: max |div(phi) + dilatation| = "
             << gMax(err) << " 1/s, p in [" << gMin(p.primitiveField())
             << ", " << gMax(p.primitiveField()) << "] Pa, |U| max "

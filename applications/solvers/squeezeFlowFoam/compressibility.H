@@ -10,5 +10,7 @@ const tmp<fvScalarMatrix> pEqnComp1
 );
 const tmp<fvScalarMatrix> pEqnComp2
 (
-    mixture.airCompressibility(phi, divPhi, rDeltaT)
+    coupledUpPtr.valid()
+  ? mixture.airCompressibility(phi, divPhi, rDeltaT, phiT)
+  : mixture.airCompressibility(phi, divPhi, rDeltaT)
 );

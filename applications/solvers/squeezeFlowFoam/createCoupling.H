@@ -67,3 +67,8 @@ if (pimpleDict.isDict("residualControl"))
 
 // The convergence measure of the last outer iteration
 scalar pResidual = GREAT;
+
+// coupled: the relative flux of the last energy equation (T is solved
+// after the outer iterations), on which the air's thermal density change
+// is convected (meltAirMixture::airCompressibility)
+surfaceScalarField phiT("phiT", phi);

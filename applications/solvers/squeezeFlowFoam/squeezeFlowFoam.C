@@ -145,6 +145,10 @@ int main(int argc, char *argv[])
                 << endl;
         }
 
+        // The flux that carried T in the last energy equation (coupled:
+        // the thermal part of the air's density change, compressibility.H)
+        phiT = phi;
+
         label nOuter = 0;
         {
             const muteInfo mute(quiet);

@@ -443,6 +443,39 @@ Foam::tmp<Foam::fvScalarMatrix> Foam::meltAirMixture::airCompressibility
 }
 
 
+Foam::tmp<Foam::fvScalarMatrix> Foam::meltAirMixture::airCompressibility
+(
+    const surfaceScalarField& phi,
+    const volScalarField& divPhi,
+    const dimensionedScalar& rDeltaT,
+    const surfaceScalarField& phiT
+) const
+{
+    const volScalarField alpha2c
+    (
+        max(alpha2_, scalar(0))*pos0(airCompressibilityAlpha_ - alpha1_)
+    );
+
+    // Pressure bounded away from zero for the relative rates (a diverging
+    // iteration is caught by checkFields)
+    const volScalarField pPos
+    (
+        max(p_, dimensionedScalar("pSmall", dimPressure, SMALL))
+    );
+
+    return
+        (
+            alpha2c
+           *(
+                (1 - rho2_.oldTime()/rho2_)*rDeltaT
+              + (fvc::div(phi, p_, "div(phi,rho)") - divPhi*p_)/pPos
+              - (fvc::div(phiT, T_, "div(phi,rho)") - fvc::div(phiT)*T_)/T_
+            )
+        )
+      + (alpha2c*psi2_/rho2_)*correction(fvm::ddt(p_));
+}
+
+
 Foam::tmp<Foam::volScalarField> Foam::meltAirMixture::rhoCp() const
 {
     return tmp<volScalarField>

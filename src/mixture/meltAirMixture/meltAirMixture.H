@@ -342,6 +342,24 @@ public:
                 const dimensionedScalar& rDeltaT
             ) const;
 
+            //- The air's alpha2/rho2 Drho2/Dt as above with the convective
+            //  part split by the gas law, (1/rho) u.grad(rho) =
+            //  (1/p) u.grad(p) - (1/T) u.grad(T): the pressure part on the
+            //  flux phi, the thermal part on phiT, the flux that carried T
+            //  in the energy equation (solved after the outer iterations).
+            //  The time change of rho2 holds the T of that equation, and
+            //  its convective part on another flux leaves the difference
+            //  (phi - phiT).grad(T)/T as a spurious dilatation: where the
+            //  tools cool the air within a step it grew with the air
+            //  inflow at the vent from step to step (coupling coupled)
+            tmp<fvScalarMatrix> airCompressibility
+            (
+                const surfaceScalarField& phi,
+                const volScalarField& divPhi,
+                const dimensionedScalar& rDeltaT,
+                const surfaceScalarField& phiT
+            ) const;
+
             //- Heat capacity per volume of the mixture
             tmp<volScalarField> rhoCp() const;
 
