@@ -125,7 +125,45 @@
                 << coupling << " coupling) diverged within the time step"
                 << " (melt viscosity " << muMeltMin << " to " << muMeltMax
                 << " Pa s, largest air fraction " << airMax << "): ";
-            if (airMax > 0.01)
+            // The lowest air pressure of the last good state (p is back
+            // to it) against the largest fixed (vent) pressure
+            scalar pAirMin = GREAT;
+            forAll(a1, celli)
+            {
+                if (a1[celli] < 0.5)
+                {
+                    pAirMin = min(pAirMin, p[celli]);
+                }
+            }
+            reduce(pAirMin, minOp<scalar>());
+            scalar pVent = -GREAT;
+            forAll(p.boundaryField(), patchi)
+            {
+                if (p.boundaryField()[patchi].fixesValue())
+                {
+                    pVent = max(pVent, gMax(p.boundaryField()[patchi]));
+                }
+            }
+            reduce(pVent, maxOp<scalar>());
+
+            if (airMax > 0.01 && pVent > 0 && pAirMin < 0.8*pVent)
+            {
+                // The air floor makes the air far more viscous than air:
+                // where the air between cold tools contracts (energy
+                // equation) the inflow at the vent then needs a suction
+                // beyond the ambient pressure (nonIsothermal, coupled)
+                FatalError
+                    << "the air was sucked to " << pAirMin << " Pa against "
+                    << pVent << " Pa at the vent: at the air viscosity"
+                    << " floor (viscosityRatioMin "
+                    << mixture.air().viscosityRatioMin() << " of the melt's"
+                    << " zero-shear viscosity, entry of the air dictionary"
+                    << " in " << squeezeFlowProperties.objectPath() << ")"
+                    << " the air cannot flow in through the vent as fast as"
+                    << " it contracts or is displaced; lower"
+                    << " viscosityRatioMin (e.g. 1e-6)";
+            }
+            else if (airMax > 0.01)
             {
                 FatalError
                     << "the melt/air viscosity contrast is too large for"
