@@ -63,12 +63,15 @@ def test_coupled_adjustable_step_converges(tmp_path, foam_env):
 def test_air_floor_divergence_names_the_floor(tmp_path, foam_env):
     """The tutorial's floor 1e-4: the run stops (in step 9, measured) and
     says the air was sucked below the vent pressure and that the floor is
-    to be lowered, not raised.  About 25 s."""
+    to be lowered, not raised (at a fixed 3e-5 s step, crystallisation and
+    fibres off, floors 1e-4 and 1e-3 diverge in step 2, 1e-5 and 1e-6 run
+    15 steps converged: measured).  About 25 s."""
     case = coupled_case(tmp_path, foam_env, "floor1e-4", 1e-4, 6e-4)
     proc = run_app(foam_env, ["squeezeFlowFoam"], case, check=False)
     out = proc.stdout
     assert proc.returncode != 0
     msg = out[out.index("FOAM FATAL ERROR"):]
+    assert "makes the air too viscous" in msg, msg
     assert "the air was sucked to" in msg, msg
     assert "lower viscosityRatioMin" in msg, msg
     assert "raise the air viscosity floor" not in msg, msg

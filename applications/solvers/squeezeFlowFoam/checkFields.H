@@ -146,22 +146,31 @@
             }
             reduce(pVent, maxOp<scalar>());
 
-            if (airMax > 0.01 && pVent > 0 && pAirMin < 0.8*pVent)
+            if (airMax > 0.01 && coupling == "coupled")
             {
-                // The air floor makes the air far more viscous than air:
+                // The block solve takes the melt/air contrast; the air
+                // floor makes the air far more viscous than air, so that
                 // where the air between cold tools contracts (energy
-                // equation) the inflow at the vent then needs a suction
-                // beyond the ambient pressure (nonIsothermal, coupled)
+                // equation) or is displaced, its flow through the vent
+                // needs a suction beyond the ambient pressure
+                // (nonIsothermal: floors 1e-4 and 1e-3 diverge, 1e-5 and
+                // 1e-6 converge)
                 FatalError
-                    << "the air was sucked to " << pAirMin << " Pa against "
-                    << pVent << " Pa at the vent: at the air viscosity"
-                    << " floor (viscosityRatioMin "
+                    << "the air viscosity floor (viscosityRatioMin "
                     << mixture.air().viscosityRatioMin() << " of the melt's"
                     << " zero-shear viscosity, entry of the air dictionary"
                     << " in " << squeezeFlowProperties.objectPath() << ")"
-                    << " the air cannot flow in through the vent as fast as"
-                    << " it contracts or is displaced; lower"
-                    << " viscosityRatioMin (e.g. 1e-6)";
+                    << " makes the air too viscous to flow through the vent"
+                    << " as fast as it contracts or is displaced";
+                if (pVent > 0 && pAirMin < 0.8*pVent)
+                {
+                    FatalError
+                        << " (the air was sucked to " << pAirMin
+                        << " Pa against " << pVent << " Pa at the vent)";
+                }
+                FatalError
+                    << "; lower viscosityRatioMin (e.g. 1e-6: the coupled"
+                    << " solve does not need a high floor)";
             }
             else if (airMax > 0.01)
             {
