@@ -15,53 +15,23 @@
         pEqnComp += pEqnComp1();
     }
 
-    // Newton for the factor 1/rho_i of (alpha_i/rho_i)(rho_i - rho_i^0)/dt:
-    // its derivative is alpha_i psi_i rho_i^0/(rho_i^2 dt), the matrices'
-    // implicit part alpha_i psi_i/(rho_i dt) times rho_i^0/rho_i.  The
-    // difference as a deferred correction (zero at convergence): the air
-    // of a cell the front passes doubles its pressure within a step, and
-    // the lagged factor alone halves the convergence rate there
+    // Newton for the factors 1/rho_i (meltAirMixture)
+    mixture.addCompressibilityNewton(pEqnComp, pEqnComp2(), mixture.rho2());
+    if (pEqnComp1.valid())
     {
-        const auto addNewton = [&]
+        mixture.addCompressibilityNewton
         (
-            const fvScalarMatrix& M,
-            const volScalarField& rho
-        )
-        {
-            const scalarField dd
-            (
-                M.diag()
-               *(rho.oldTime().primitiveField()/rho.primitiveField() - 1)
-            );
-            pEqnComp.diag() += dd;
-            pEqnComp.source() += dd*p.primitiveField();
-        };
-        addNewton(pEqnComp2(), mixture.rho2());
-        if (pEqnComp1.valid())
-        {
-            addNewton(pEqnComp1(), mixture.rho1());
-        }
+            pEqnComp, pEqnComp1(), mixture.rho1()
+        );
     }
 
     // The phases of the convective part of the compressibilities
     // (linearised in the block solve), each as beta_i (r_Up - r_X) per unit
-    // flux with d r/dp = psi_r.  The air's is its pressure part only,
-    // alpha2c (p_Up - p_X)/p_X (meltAirMixture::airCompressibility, the
-    // thermal part on the energy equation's flux): beta = alpha2c/p, r = p,
-    // psi_r = 1, alpha2c from the matrix's implicit part alpha2c psi2/rho2
-    // V/dt (Euler), which holds the share of the air that is compressible
-    volScalarField beta2
-    (
-        IOobject("beta.air", runTime.timeName(), mesh),
-        mesh,
-        dimensionedScalar(dimless/dimPressure, Zero)
-    );
-    beta2.primitiveFieldRef() =
-        pEqnComp2().diag()*mixture.rho2().primitiveField()
-       /(
-            mesh.V().field()*mixture.psi2().primitiveField()*rDeltaT.value()
-           *max(p.primitiveField(), SMALL)
-        );
+    // flux with d r/dp = psi_r: the air's pressure part alpha2c (p_Up -
+    // p_X)/p_X (beta = alpha2c/p, r = p, psi_r = 1; its thermal part is on
+    // the energy equation's flux, meltAirMixture::airCompressibility), the
+    // melt's alpha1 (rho1_Up - rho1_X)/rho1_X
+    const volScalarField beta2(mixture.airPressureWeight());
     const volScalarField onePsi
     (
         IOobject("one.air", runTime.timeName(), mesh),

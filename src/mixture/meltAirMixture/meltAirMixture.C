@@ -476,6 +476,37 @@ Foam::tmp<Foam::fvScalarMatrix> Foam::meltAirMixture::airCompressibility
 }
 
 
+void Foam::meltAirMixture::addCompressibilityNewton
+(
+    fvScalarMatrix& comp,
+    const fvScalarMatrix& phaseComp,
+    const volScalarField& rhoPhase
+) const
+{
+    const scalarField dd
+    (
+        phaseComp.diag()
+       *(rhoPhase.oldTime().primitiveField()/rhoPhase.primitiveField() - 1)
+    );
+    comp.diag() += dd;
+    comp.source() += dd*p_.primitiveField();
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::meltAirMixture::airPressureWeight() const
+{
+    return tmp<volScalarField>
+    (
+        new volScalarField
+        (
+            "beta.air",
+            max(alpha2_, scalar(0))*pos0(airCompressibilityAlpha_ - alpha1_)
+           /max(p_, dimensionedScalar("pSmall", dimPressure, SMALL))
+        )
+    );
+}
+
+
 Foam::tmp<Foam::volScalarField> Foam::meltAirMixture::rhoCp() const
 {
     return tmp<volScalarField>

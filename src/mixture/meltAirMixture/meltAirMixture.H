@@ -360,6 +360,27 @@ public:
                 const surfaceScalarField& phiT
             ) const;
 
+            //- Newton for the factor 1/rho_i of a phase's compressibility
+            //  phaseComp = (alpha_i/rho_i)(rho_i - rho_i^0)/dt + ...: its
+            //  derivative alpha_i psi_i rho_i^0/(rho_i^2 dt) is the
+            //  matrix's implicit part times rho_i^0/rho_i; the difference
+            //  into comp as a deferred correction (zero at convergence):
+            //  the air of a cell the front passes doubles its pressure
+            //  within a step, and the lagged factor alone halves the
+            //  convergence rate there (coupling coupled)
+            void addCompressibilityNewton
+            (
+                fvScalarMatrix& comp,
+                const fvScalarMatrix& phaseComp,
+                const volScalarField& rhoPhase
+            ) const;
+
+            //- The weight alpha2c/p of the air's pressure part
+            //  alpha2c (1/p) u.grad(p) of the split compressibility
+            //  (airCompressibility with phiT), alpha2c the compressible
+            //  air of a cell
+            tmp<volScalarField> airPressureWeight() const;
+
             //- Heat capacity per volume of the mixture
             tmp<volScalarField> rhoCp() const;
 
