@@ -443,6 +443,70 @@ Foam::tmp<Foam::fvScalarMatrix> Foam::meltAirMixture::airCompressibility
 }
 
 
+Foam::tmp<Foam::fvScalarMatrix> Foam::meltAirMixture::airCompressibility
+(
+    const surfaceScalarField& phi,
+    const volScalarField& divPhi,
+    const dimensionedScalar& rDeltaT,
+    const surfaceScalarField& phiT
+) const
+{
+    const volScalarField alpha2c
+    (
+        max(alpha2_, scalar(0))*pos0(airCompressibilityAlpha_ - alpha1_)
+    );
+
+    // Pressure bounded away from zero for the relative rates (a diverging
+    // iteration is caught by checkFields)
+    const volScalarField pPos
+    (
+        max(p_, dimensionedScalar("pSmall", dimPressure, SMALL))
+    );
+
+    return
+        (
+            alpha2c
+           *(
+                (1 - rho2_.oldTime()/rho2_)*rDeltaT
+              + (fvc::div(phi, p_, "div(phi,rho)") - divPhi*p_)/pPos
+              - (fvc::div(phiT, T_, "div(phi,rho)") - fvc::div(phiT)*T_)/T_
+            )
+        )
+      + (alpha2c*psi2_/rho2_)*correction(fvm::ddt(p_));
+}
+
+
+void Foam::meltAirMixture::addCompressibilityNewton
+(
+    fvScalarMatrix& comp,
+    const fvScalarMatrix& phaseComp,
+    const volScalarField& rhoPhase
+) const
+{
+    const scalarField dd
+    (
+        phaseComp.diag()
+       *(rhoPhase.oldTime().primitiveField()/rhoPhase.primitiveField() - 1)
+    );
+    comp.diag() += dd;
+    comp.source() += dd*p_.primitiveField();
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::meltAirMixture::airPressureWeight() const
+{
+    return tmp<volScalarField>
+    (
+        new volScalarField
+        (
+            "beta.air",
+            max(alpha2_, scalar(0))*pos0(airCompressibilityAlpha_ - alpha1_)
+           /max(p_, dimensionedScalar("pSmall", dimPressure, SMALL))
+        )
+    );
+}
+
+
 Foam::tmp<Foam::volScalarField> Foam::meltAirMixture::rhoCp() const
 {
     return tmp<volScalarField>

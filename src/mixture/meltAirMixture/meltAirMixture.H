@@ -342,6 +342,45 @@ public:
                 const dimensionedScalar& rDeltaT
             ) const;
 
+            //- The air's alpha2/rho2 Drho2/Dt as above with the convective
+            //  part split by the gas law, (1/rho) u.grad(rho) =
+            //  (1/p) u.grad(p) - (1/T) u.grad(T): the pressure part on the
+            //  flux phi, the thermal part on phiT, the flux that carried T
+            //  in the energy equation (solved after the outer iterations).
+            //  The time change of rho2 holds the T of that equation, and
+            //  its convective part on another flux leaves the difference
+            //  (phi - phiT).grad(T)/T as a spurious dilatation: where the
+            //  tools cool the air within a step it grew with the air
+            //  inflow at the vent from step to step (coupling coupled)
+            tmp<fvScalarMatrix> airCompressibility
+            (
+                const surfaceScalarField& phi,
+                const volScalarField& divPhi,
+                const dimensionedScalar& rDeltaT,
+                const surfaceScalarField& phiT
+            ) const;
+
+            //- Newton for the factor 1/rho_i of a phase's compressibility
+            //  phaseComp = (alpha_i/rho_i)(rho_i - rho_i^0)/dt + ...: its
+            //  derivative alpha_i psi_i rho_i^0/(rho_i^2 dt) is the
+            //  matrix's implicit part times rho_i^0/rho_i; the difference
+            //  into comp as a deferred correction (zero at convergence):
+            //  the air of a cell the front passes doubles its pressure
+            //  within a step, and the lagged factor alone halves the
+            //  convergence rate there (coupling coupled)
+            void addCompressibilityNewton
+            (
+                fvScalarMatrix& comp,
+                const fvScalarMatrix& phaseComp,
+                const volScalarField& rhoPhase
+            ) const;
+
+            //- The weight alpha2c/p of the air's pressure part
+            //  alpha2c (1/p) u.grad(p) of the split compressibility
+            //  (airCompressibility with phiT), alpha2c the compressible
+            //  air of a cell
+            tmp<volScalarField> airPressureWeight() const;
+
             //- Heat capacity per volume of the mixture
             tmp<volScalarField> rhoCp() const;
 
