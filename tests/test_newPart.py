@@ -22,6 +22,7 @@ import sys
 
 import numpy as np
 import pytest
+from foamlib import FoamFile
 
 from conftest import REPO, run_app
 
@@ -110,7 +111,6 @@ def test_press_table_and_tools(tray):
     assert lowest + z[k] == pytest.approx(T + 5e-4, abs=1e-9)
     # the 3D part: the template's plane-strain entry removed, the tool
     # temperatures set
-    from foamlib import FoamFile
     mp = FoamFile(f / "constant" / "membraneProperties")
     assert "planeStrainDirection" not in mp
     assert float(mp["tools"]["upper"]["T"]) == pytest.approx(423.15)
@@ -177,6 +177,28 @@ def test_boxTray_chain(tmp_path, foam_env):
     for f in ("part_formed.inp", "part_squeezed.inp", "part_squeezed.vtu",
               "pressForce.png", "fillFraction.png", "part_top.png"):
         assert (top / "results" / f).is_file(), f
+
+    # The block-coupled solve on this prism cavity (non-orthogonality
+    # 65.8 deg, explicit corrections in the block matrix) diverges in its
+    # first step even with the air floor at 1e-6 and no suction at the
+    # vent (measured, issue 15): the stop must not blame the air floor
+    coupled = top / "flowCoupled"
+    coupled.mkdir()
+    for d in ("constant", "system", "0.8"):
+        shutil.copytree(flow / d, coupled / d)
+    FoamFile(coupled / "system" / "fvSolution")[("PIMPLE", "coupling")] = \
+        "coupled"
+    FoamFile(coupled / "system" / "controlDict")["endTime"] = 0.81
+    props = coupled / "constant" / "squeezeFlowProperties"
+    props.write_text(props.read_text().replace(
+        "viscosityRatioMin 1e-4;", "viscosityRatioMin 1e-6;"))
+    proc = run_app(foam_env, ["squeezeFlowFoam"], coupled, check=False)
+    if proc.returncode != 0:
+        msg = proc.stdout[proc.stdout.index("FOAM FATAL ERROR"):]
+        assert "not sucked below the vent pressure" in msg, msg
+        assert "non-orthogonality 65.8" in msg, msg
+        assert "coupling segregated" in msg, msg
+        assert (coupled / "0.8.failedStart").is_dir()
 
 
 def test_partExport_of_a_flow_case(tray, foam_env, tmp_path):

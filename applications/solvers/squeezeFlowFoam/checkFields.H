@@ -146,7 +146,8 @@
             }
             reduce(pVent, maxOp<scalar>());
 
-            if (airMax > 0.01 && coupling == "coupled")
+            const bool airSucked = (pVent > 0 && pAirMin < 0.8*pVent);
+            if (airMax > 0.01 && coupling == "coupled" && airSucked)
             {
                 // The block solve takes the melt/air contrast; the air
                 // floor makes the air far more viscous than air, so that
@@ -155,22 +156,47 @@
                 // needs a suction beyond the ambient pressure
                 // (nonIsothermal: floors 1e-4 and 1e-3 diverge, 1e-5 and
                 // 1e-6 converge)
+                const scalar floor = mixture.air().viscosityRatioMin();
                 FatalError
                     << "the air viscosity floor (viscosityRatioMin "
-                    << mixture.air().viscosityRatioMin() << " of the melt's"
+                    << floor << " of the melt's"
                     << " zero-shear viscosity, entry of the air dictionary"
                     << " in " << squeezeFlowProperties.objectPath() << ")"
                     << " makes the air too viscous to flow through the vent"
-                    << " as fast as it contracts or is displaced";
-                if (pVent > 0 && pAirMin < 0.8*pVent)
+                    << " as fast as it contracts or is displaced"
+                    << " (the air was sucked to " << pAirMin
+                    << " Pa against " << pVent << " Pa at the vent);"
+                    << " lower viscosityRatioMin (e.g. " << 0.01*floor
+                    << ": the coupled solve does not need a high floor)";
+            }
+            else if (airMax > 0.01 && coupling == "coupled")
+            {
+                // No suction at the vent: not the air floor.  The block
+                // matrix lags the non-orthogonal corrections, which a
+                // strongly non-orthogonal mesh cannot converge
+                scalar nonOrthMax = 0;
+                const vectorField& Sf = mesh.Sf();
+                const volVectorField& C = mesh.C();
+                forAll(mesh.owner(), facei)
                 {
-                    FatalError
-                        << " (the air was sucked to " << pAirMin
-                        << " Pa against " << pVent << " Pa at the vent)";
+                    const vector d
+                    (
+                        C[mesh.neighbour()[facei]] - C[mesh.owner()[facei]]
+                    );
+                    const scalar c =
+                        (d & Sf[facei])/max(mag(d)*mag(Sf[facei]), VSMALL);
+                    nonOrthMax = max(nonOrthMax, radToDeg(Foam::acos(min(c, scalar(1)))));
                 }
+                reduce(nonOrthMax, maxOp<scalar>());
                 FatalError
-                    << "; lower viscosityRatioMin (e.g. 1e-6: the coupled"
-                    << " solve does not need a high floor)";
+                    << "the air was not sucked below the vent pressure"
+                    << " (lowest air pressure " << pAirMin << " Pa, vent "
+                    << pVent << " Pa), so the air viscosity floor is not the"
+                    << " likely cause; the block solve lags the mesh's"
+                    << " non-orthogonal corrections (largest"
+                    << " non-orthogonality " << nonOrthMax << " deg) and"
+                    << " the time step: set coupling segregated"
+                    << " (system/fvSolution PIMPLE)";
             }
             else if (airMax > 0.01)
             {
