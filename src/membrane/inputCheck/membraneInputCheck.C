@@ -301,6 +301,8 @@ void Foam::membraneInputCheck::checkKeywords
         "clampedPatches", "clampedPointZones", "contactOffset", "damping",
         "deltaTFactor", "maxDeltaT", "gravity", "massScaling", "minStretch",
         "wrinkling", "wrinklingResidual", "planeStrainDirection", "tools",
+        // Its bending stiffness (sheetBending)
+        "bending", "basicShellTriangleCoeffs",
         // Its time integration (sheetIntegration)
         "integration", "implicitCoeffs", "quasiStaticCoeffs"
     });

@@ -20,6 +20,7 @@ License
 #include "coefficients.H"
 #include "keywordCheck.H"
 #include "massScaling.H"
+#include "sheetBending.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -472,6 +473,11 @@ void Foam::membraneSheet::calcForces(const scalar t)
         V += (w/6)*(x1 & (x2 ^ x3));
     }
 
+    if (bending_->active())
+    {
+        bending_->addForces(x_, v_, fInt_, internalEnergy_, viscousPower_);
+    }
+
     loads_.externalForces(nodeArea_, mPhys_, fExt_);
 
     // Plane strain: the constraint carries the forces along its direction
@@ -622,6 +628,7 @@ Foam::membraneSheet::membraneSheet
     damping_(formFlow::readNonNegativeCoeff(dict, "damping", 0)),
     loads_(dict),
     contact_(),
+    bending_(),
     planeStrain_(false),
     planeStrainDir_(Zero),
     hasClamp_(false),
@@ -705,6 +712,7 @@ Foam::membraneSheet::membraneSheet
     loads_.setClamp(dict, X0_, clamped_, hasClamp_);
     makeTriangles(h0i);
     makeMasses();
+    bending_ = sheetBending::New(dict, *this);
 
     // Rigid tools, checked against the initial positions unless restarted
     contact_.reset
@@ -749,6 +757,12 @@ Foam::membraneSheet::membraneSheet
 }
 
 
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::membraneSheet::~membraneSheet()
+{}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::scalar Foam::membraneSheet::stableDeltaT() const
@@ -769,15 +783,17 @@ Foam::scalar Foam::membraneSheet::stableDeltaT() const
         scalar l1, l2;
         principalStretches(triC_[ti], l1, l2);
 
-        dtMin = min
+        scalar dte = law_->deltaT
         (
-            dtMin,
-            law_->deltaT
-            (
-                lawPoint(triFace_[ti]), L, l1, l2, triRho_[ti], triEta_[ti],
-                damping_
-            )
+            lawPoint(triFace_[ti]), L, l1, l2, triRho_[ti], triEta_[ti],
+            damping_
         );
+        if (bending_->active())
+        {
+            // Membrane and bending frequencies add: a safe bound
+            dte = 1/(1/dte + 1/bending_->deltaT(ti, L, damping_));
+        }
+        dtMin = min(dtMin, dte);
     }
 
     return alpha_*dtMin;

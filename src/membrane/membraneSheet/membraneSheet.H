@@ -154,6 +154,7 @@ namespace Foam
 {
 
 class polymerMaterial;
+class sheetBending;
 
 /*---------------------------------------------------------------------------*\
                         Class membraneSheet Declaration
@@ -197,6 +198,9 @@ class membraneSheet
 
         //- The tools and the contact state of the nodes
         autoPtr<toolContact> contact_;
+
+        //- Bending stiffness (entry bending, default none)
+        autoPtr<sheetBending> bending_;
 
         //- Plane strain: remove the motion along planeStrainDir_
         bool planeStrain_;
@@ -406,6 +410,9 @@ class membraneSheet
         //- Remove the motion along the plane-strain direction
         void applyPlaneStrain();
 
+    //- The bending model reads the triangles
+    friend class sheetBending;
+
 public:
 
     //- Runtime type information
@@ -445,7 +452,7 @@ public:
 
 
     //- Destructor
-    ~membraneSheet() = default;
+    ~membraneSheet();
 
 
     // Member Functions

@@ -154,6 +154,32 @@ void Foam::membraneLaws::blend::stress
     response& r
 ) const
 {
+    blendStress(C, Edot, f, V0, r, false);
+}
+
+
+void Foam::membraneLaws::blend::bendingStress
+(
+    const symmTensor2D& C,
+    const symmTensor2D& Edot,
+    const facePoint& f,
+    response& r
+) const
+{
+    blendStress(C, Edot, f, 1, r, true);
+}
+
+
+void Foam::membraneLaws::blend::blendStress
+(
+    const symmTensor2D& C,
+    const symmTensor2D& Edot,
+    const facePoint& f,
+    const scalar V0,
+    response& r,
+    const bool bending
+) const
+{
     // Weight of the solid part: the face's crystallinity
     const scalar Xs = f.X;
 
@@ -166,6 +192,10 @@ void Foam::membraneLaws::blend::stress
         if (solid_)
         {
             solidStateStress(C, f, Sh, Wh);
+        }
+        else if (bending)
+        {
+            elastic_->elasticStress(C, f.facei, Sh, Wh, false);
         }
         else
         {

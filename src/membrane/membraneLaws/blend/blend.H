@@ -107,6 +107,17 @@ private:
             scalar& W
         ) const;
 
+        //- The stress of stress(); bending: without wrinkling
+        void blendStress
+        (
+            const symmTensor2D& C,
+            const symmTensor2D& Edot,
+            const facePoint& f,
+            const scalar V0,
+            response& r,
+            const bool bending
+        ) const;
+
 
 public:
 
@@ -144,6 +155,15 @@ public:
             const symmTensor2D& Edot,
             const facePoint& f,
             const scalar V0,
+            response& r
+        ) const;
+
+        //- The stress without the solid part's wrinkling
+        virtual void bendingStress
+        (
+            const symmTensor2D& C,
+            const symmTensor2D& Edot,
+            const facePoint& f,
             response& r
         ) const;
 

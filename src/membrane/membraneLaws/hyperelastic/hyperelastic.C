@@ -67,7 +67,8 @@ void Foam::membraneLaws::hyperelastic::elasticStress
     const symmTensor2D& C,
     const label facei,
     symmTensor2D& S,
-    scalar& W
+    scalar& W,
+    const bool wrinkle
 ) const
 {
     // Principal values c1 >= c2 of C and the angle of the first direction
@@ -99,7 +100,7 @@ void Foam::membraneLaws::hyperelastic::elasticStress
     const scalar c = Foam::cos(theta);
     const scalar sn = Foam::sin(theta);
 
-    if (wrinkling_ && s2 < 0)
+    if (wrinkle && s2 < 0)
     {
         // The full (compressive) state, kept with the weight
         // wrinklingResidual so that a wrinkled triangle cannot collapse
@@ -197,6 +198,21 @@ void Foam::membraneLaws::hyperelastic::stress
     r.S = symmTensor2D(Zero);
     r.S += Sh;
     r.W = Wh;
+    r.eta = 0;
+    r.power = 0;
+}
+
+
+void Foam::membraneLaws::hyperelastic::bendingStress
+(
+    const symmTensor2D& C,
+    const symmTensor2D& Edot,
+    const facePoint& f,
+    response& r
+) const
+{
+    r.W = 0;
+    elasticStress(C, f.facei, r.S, r.W, false);
     r.eta = 0;
     r.power = 0;
 }

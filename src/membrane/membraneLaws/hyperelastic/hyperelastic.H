@@ -108,6 +108,19 @@ public:
             const label facei,
             symmTensor2D& S,
             scalar& W
+        ) const
+        {
+            elasticStress(C, facei, S, W, wrinkling_);
+        }
+
+        //- The same, relaxed if wrinkle
+        void elasticStress
+        (
+            const symmTensor2D& C,
+            const label facei,
+            symmTensor2D& S,
+            scalar& W,
+            const bool wrinkle
         ) const;
 
         //- Wave modulus max(tangent, 4 G) [Pa], unweighted
@@ -119,6 +132,15 @@ public:
             const symmTensor2D& Edot,
             const facePoint& f,
             const scalar V0,
+            response& r
+        ) const;
+
+        //- The stress without wrinkling
+        virtual void bendingStress
+        (
+            const symmTensor2D& C,
+            const symmTensor2D& Edot,
+            const facePoint& f,
             response& r
         ) const;
 

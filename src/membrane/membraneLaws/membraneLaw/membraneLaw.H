@@ -203,6 +203,21 @@ public:
                 response& r
             ) const = 0;
 
+            //- The stress through the thickness of a bent sheet
+            //  (sheetBending): stress() without the membrane's wrinkling
+            //  relaxation, the compressed side of a bent sheet carries
+            //  its compression; the default is stress()
+            virtual void bendingStress
+            (
+                const symmTensor2D& C,
+                const symmTensor2D& Edot,
+                const facePoint& f,
+                response& r
+            ) const
+            {
+                stress(C, Edot, f, 1, r);
+            }
+
             //- Tangent dS/dC [Pa] at C and Edot (rows: S11, S12, S22;
             //  columns: C11, C12, C22); default a central difference
             virtual tensor tangent

@@ -1,0 +1,231 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::sheetBendings::basicShellTriangle
+
+Description
+    Rotation-free bending of the membrane triangles: the basic shell
+    triangle of Onate and Zarate (IJNME 47, 2000), with the exact dihedral
+    angles of large rotations.
+
+    The curvature of a triangle is constant,
+
+    \verbatim
+        kappa = sum_i Theta_i (2 A/l_i) G_i G_i
+              = 1/(2 A) sum_i l_i Theta_i nu_i nu_i
+    \endverbatim
+
+    with A the reference area, l_i the reference length of the edge
+    opposite node i, G_i the reference gradient of its shape function
+    (G_i = -nu_i/h_i, nu_i the outward normal of the edge) and Theta_i the
+    rotation across the edge: the jump of the slope between the triangle
+    and its neighbour, theta - theta_0 of the dihedral angle (positive
+    when the sheet turns towards its normal, theta_0 of the reference).
+    This is Onate and Zarate's boundary integral of the mean slope of the
+    two sides (their eq. for the constant curvature of the patch of four
+    triangles).  A quad's triangles (both diagonals) see the two triangles
+    of the neighbour face across an edge with weight 1/2 each.
+
+    Edges: an edge of two clamped nodes on the boundary is clamped
+    (clampedEdges clamped, default): a ghost triangle mirrored about the
+    reference plane (the mean slope of the edge is the clamp's, Theta =
+    2 x the rotation of the triangle about the edge); clampedEdges
+    simplySupported gives those edges free rotation (no moment across
+    them: the nodes clamped, the slope free).  Other boundary edges are
+    free (no term).
+
+    The moment is the law's through the thickness, linear in z about the
+    membrane's state (C, Edot) of the triangle:
+
+    \verbatim
+        m = h0 h^2/12 [dS/dE : kappa + dS/dEdot : kappa_dot]
+    \endverbatim
+
+    by central differences of membraneLaw::bendingStress (the stress
+    without the wrinkling relaxation: the compressed side of a bent sheet
+    does not wrinkle), h0 h^2 = h0^3 lambda_3^2 the Lagrangian thickness
+    moment of the thinned sheet.  Elastic laws give D = E t^3/(12(1 -
+    nu^2)) with their own Poisson ratio (incompressible: 4 G t^3/12);
+    the incompressible melt gives eta t^3/3 per unit rate of curvature;
+    the blend weights both by X as its stress does.  Energy
+    W = sum w A m_e:kappa/2, viscous power sum w A m_v:kappa_dot; the
+    nodal forces are M_i dtheta/dx over the four nodes of every hinge,
+    M_i = w A m:(2 A/l_i) G_i G_i.
+
+    Stable step of a triangle of smallest height L (the beam's central
+    difference bound, lambda_max = 16/L^4):
+
+    \verbatim
+        omega = 4 sqrt(D_e/(rho h0))/L^2,  c_b = 16 D_v/(rho h0 L^4)
+        dt_b  = 2/(sqrt(omega^2 + (c_b/2)^2) + c_b/2)
+    \endverbatim
+
+    D_e = M h0 h^2/12 (M the law's wave modulus), D_v = 4 eta h0 h^2/12;
+    membraneSheet takes 1/(1/dt_m + 1/dt_b) with the membrane's dt_m.
+
+    The implicit schemes see the bending forces, not their tangent (the
+    element tangent is that of the membrane triangles): the Newton
+    iteration converges more slowly with bending.
+
+Usage
+    \verbatim
+        bending     basicShellTriangle;
+        basicShellTriangleCoeffs
+        {
+            clampedEdges    clamped;    // or simplySupported
+        }
+    \endverbatim
+
+SourceFiles
+    basicShellTriangle.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sheetBendings_basicShellTriangle_H
+#define sheetBendings_basicShellTriangle_H
+
+#include "sheetBending.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace sheetBendings
+{
+
+/*---------------------------------------------------------------------------*\
+                     Class basicShellTriangle Declaration
+\*---------------------------------------------------------------------------*/
+
+class basicShellTriangle
+:
+    public sheetBending
+{
+    // Private Data
+
+        //- Rotation of the clamped boundary edges fixed?
+        bool clampedRotation_;
+
+        //- Relative step of the central differences of the law
+        const scalar eps_;
+
+        //- (2 A/l_i) G_i G_i of edge i of triangle t, at 3 t + i
+        List<symmTensor2D> B_;
+
+        //- Reference unit normal of every triangle
+        vectorField N0_;
+
+        // Hinges: triangle, edge (opposite node), node across (-1: the
+        // clamped ghost), weight, reference angle
+
+            labelList hTri_;
+            labelList hEdge_;
+            labelList hOpp_;
+            scalarField hWeight_;
+            scalarField hTheta0_;
+
+        // Work space
+
+            mutable List<FixedList<vector, 4>> hGrad_;
+            mutable scalarField Theta_;
+            mutable scalarField ThetaDot_;
+            mutable scalarField M_;
+
+
+    // Private Member Functions
+
+        //- Dihedral angle of hinge h at positions x and its gradient
+        //  with respect to the nodes (edge start, edge end, opposite,
+        //  across)
+        scalar hingeAngle
+        (
+            const label h,
+            const pointField& x,
+            FixedList<vector, 4>& g
+        ) const;
+
+        //- Bending moments (elastic, viscous) of triangle t per unit
+        //  curvature kappa and rate kappaDot [N]
+        void moments
+        (
+            const label t,
+            const pointField& x,
+            const vectorField& v,
+            const symmTensor2D& kappa,
+            const symmTensor2D& kappaDot,
+            symmTensor2D& me,
+            symmTensor2D& mv
+        ) const;
+
+        //- The thickness moment h0 h^2 of triangle t [m^3]
+        scalar thicknessCube(const label t) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("basicShellTriangle");
+
+
+    // Constructors
+
+        //- Construct from membraneProperties and the sheet
+        basicShellTriangle
+        (
+            const dictionary& dict,
+            const membraneSheet& sheet
+        );
+
+
+    //- Destructor
+    virtual ~basicShellTriangle() = default;
+
+
+    // Member Functions
+
+        virtual bool active() const
+        {
+            return true;
+        }
+
+        virtual void addForces
+        (
+            const pointField& x,
+            const vectorField& v,
+            vectorField& fInt,
+            scalar& W,
+            scalar& P
+        ) const;
+
+        virtual scalar deltaT
+        (
+            const label ti,
+            const scalar L,
+            const scalar c
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace sheetBendings
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,217 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | formFlowFoam: polymer forming and squeeze flow
+   \\    /   O peration     |
+    \\  /    A nd           | Built on OpenFOAM v1912
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of formFlowFoam.
+
+    formFlowFoam is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::sheetBending
+
+Description
+    Bending stiffness of the sheet (entry bending of membraneProperties,
+    default none: the pure membrane).  A bending model adds its nodal
+    forces, its strain energy and its viscous power to those of the
+    membrane triangles (membraneSheet::calcForces) and bounds the
+    explicit stable step of every triangle (membraneSheet::stableDeltaT).
+    The kinematics stay node-only (rotation-free): the curvature comes
+    from the positions of a triangle and of its neighbours.
+
+    A new model is a folder with a class deriving from this one,
+    registered with addToRunTimeSelectionTable(sheetBending, <model>,
+    dictionary), and its line in Make/files.
+
+SourceFiles
+    sheetBending.C
+    sheetBendingNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sheetBending_H
+#define sheetBending_H
+
+#include "membraneSheet.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class sheetBending Declaration
+\*---------------------------------------------------------------------------*/
+
+class sheetBending
+{
+protected:
+
+    // Protected Data
+
+        //- The sheet (its triangles, law and state)
+        const membraneSheet& sheet_;
+
+
+    // Protected Member Functions: the sheet's triangles (friend access)
+
+        const List<FixedList<label, 3>>& triPoints() const
+        {
+            return sheet_.triPoints_;
+        }
+        const labelList& triFace() const
+        {
+            return sheet_.triFace_;
+        }
+        const scalarField& triWeight() const
+        {
+            return sheet_.triWeight_;
+        }
+        const scalarField& triA0() const
+        {
+            return sheet_.triA0_;
+        }
+        const scalarField& triH0() const
+        {
+            return sheet_.triH0_;
+        }
+        const scalarField& triRho() const
+        {
+            return sheet_.triRho_;
+        }
+        const List<FixedList<vector2D, 3>>& triGrad() const
+        {
+            return sheet_.triGrad_;
+        }
+        const List<symmTensor2D>& triC() const
+        {
+            return sheet_.triC_;
+        }
+        const scalarField& triEta() const
+        {
+            return sheet_.triEta_;
+        }
+        const pointField& X0() const
+        {
+            return sheet_.X0_;
+        }
+        const boolList& clamped() const
+        {
+            return sheet_.clamped_;
+        }
+        membraneLaw::facePoint lawPoint(const label facei) const
+        {
+            return sheet_.lawPoint(facei);
+        }
+        void triangleStrain
+        (
+            const label ti,
+            const point& x1,
+            const point& x2,
+            const point& x3,
+            const vector& v1,
+            const vector& v2,
+            const vector& v3,
+            vector& g1,
+            vector& g2,
+            symmTensor2D& C,
+            symmTensor2D& Edot
+        ) const
+        {
+            sheet_.triangleStrain(ti, x1, x2, x3, v1, v2, v3, g1, g2, C, Edot);
+        }
+
+
+public:
+
+    //- Runtime type information
+    TypeName("sheetBending");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            sheetBending,
+            dictionary,
+            (const dictionary& dict, const membraneSheet& sheet),
+            (dict, sheet)
+        );
+
+
+    // Constructors
+
+        //- Construct from membraneProperties and the sheet (its triangles
+        //  made)
+        sheetBending(const dictionary& dict, const membraneSheet& sheet);
+
+        //- No copy construct
+        sheetBending(const sheetBending&) = delete;
+
+        //- No copy assignment
+        void operator=(const sheetBending&) = delete;
+
+
+    // Selectors
+
+        //- The model named by entry bending of membraneProperties
+        //  (default none, printed)
+        static autoPtr<sheetBending> New
+        (
+            const dictionary& dict,
+            const membraneSheet& sheet
+        );
+
+
+    //- Destructor
+    virtual ~sheetBending() = default;
+
+
+    // Member Functions
+
+        //- Does the model add anything?  (none: no, the membrane as it
+        //  was, bit for bit)
+        virtual bool active() const = 0;
+
+        //- Add the bending forces [N] at positions x and velocities v to
+        //  fInt, the bending strain energy [J] to W and the viscous
+        //  bending power [W] to P (the membrane's C of every triangle at
+        //  x is set)
+        virtual void addForces
+        (
+            const pointField& x,
+            const vectorField& v,
+            vectorField& fInt,
+            scalar& W,
+            scalar& P
+        ) const = 0;
+
+        //- Stable step of the bending of triangle ti [s] (GREAT: none),
+        //  L its smallest height [m], c the mass damping [1/s]
+        virtual scalar deltaT
+        (
+            const label ti,
+            const scalar L,
+            const scalar c
+        ) const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
