@@ -127,9 +127,11 @@ Foam::scalar Foam::sheetBendings::basicShellTriangle::thicknessCube
 
 void Foam::sheetBendings::basicShellTriangle::moments
 (
-    const label t,
-    const pointField& x,
-    const vectorField& v,
+    const label facei,
+    const symmTensor2D& C,
+    const symmTensor2D& Edot,
+    const scalar I,
+    const scalar h,
     const symmTensor2D& kappa,
     const symmTensor2D& kappaDot,
     symmTensor2D& me,
@@ -140,18 +142,7 @@ void Foam::sheetBendings::basicShellTriangle::moments
     mv = Zero;
 
     const membraneLaw& law = sheet_.law();
-    const membraneLaw::facePoint fp = lawPoint(triFace()[t]);
-    const FixedList<label, 3>& tp = triPoints()[t];
-
-    vector g1, g2;
-    symmTensor2D C, Edot;
-    triangleStrain
-    (
-        t, x[tp[0]], x[tp[1]], x[tp[2]], v[tp[0]], v[tp[1]], v[tp[2]],
-        g1, g2, C, Edot
-    );
-
-    const scalar I = thicknessCube(t)/12;
+    const membraneLaw::facePoint fp = lawPoint(facei);
     membraneLaw::response rp, rm;
 
     // Elastic: S(E + z kappa) through the thickness, linearised
@@ -164,12 +155,12 @@ void Foam::sheetBendings::basicShellTriangle::moments
         me = (I*k/(2*eps_))*(rp.S - rm.S);
     }
 
-    // Viscous: S(Edot + z kappaDot), linearised about the membrane's rate
+    // Viscous: S(Edot + z kappaDot), linearised about the membrane's
+    // rate (or the bending rate h/2 |kappaDot| at the surfaces)
     const scalar kd = Foam::sqrt(ddot(kappaDot, kappaDot));
     if (kd > VSMALL && law.restViscosity(fp) > 0)
     {
-        const scalar rate =
-            max(Foam::sqrt(ddot(Edot, Edot)), 0.5*Foam::sqrt(I*12/triH0()[t])*kd);
+        const scalar rate = max(Foam::sqrt(ddot(Edot, Edot)), 0.5*h*kd);
         const scalar de = eps_*max(rate, VSMALL);
         const symmTensor2D dE = (de/kd)*kappaDot;
         law.bendingStress(C, Edot + dE, fp, rp);
@@ -309,6 +300,19 @@ Foam::sheetBendings::basicShellTriangle::basicShellTriangle
     ThetaDot_.setSize(3*nTri, 0);
     M_.setSize(3*nTri, 0);
 
+    const label nFaces = max(triFace()) + 1;
+    fA_.setSize(nFaces, 0);
+    forAll(tris, t)
+    {
+        fA_[triFace()[t]] += triWeight()[t]*triA0()[t];
+    }
+    fKappa_.setSize(nFaces);
+    fKappaDot_.setSize(nFaces);
+    fC_.setSize(nFaces);
+    fEdot_.setSize(nFaces);
+    fI_.setSize(nFaces);
+    fM_.setSize(nFaces);
+
     Info<< "    " << typeName << "Coeffs { clampedEdges "
         << clampedEdges << (coeffs.found("clampedEdges") ? "" : " (default)")
         << "; }" << nl
@@ -353,7 +357,14 @@ void Foam::sheetBendings::basicShellTriangle::addForces
         ThetaDot_[k] += hWeight_[h]*thetaDot;
     }
 
-    // Curvature and moment of every triangle, the edge moments
+    // Curvature of every triangle; the face's: their area-weighted mean
+    // (a quad's four triangles: the mean passes the constant-curvature
+    // patch test, twist included, which each triangle alone does not)
+    fKappa_ = Zero;
+    fKappaDot_ = Zero;
+    fC_ = Zero;
+    fEdot_ = Zero;
+    fI_ = 0;
     forAll(tris, t)
     {
         symmTensor2D kappa(Zero);
@@ -364,14 +375,42 @@ void Foam::sheetBendings::basicShellTriangle::addForces
             kappaDot += ThetaDot_[3*t + i]*B_[3*t + i];
         }
 
+        const FixedList<label, 3>& tp = tris[t];
+        vector g1, g2;
+        symmTensor2D C, Edot;
+        triangleStrain
+        (
+            t, x[tp[0]], x[tp[1]], x[tp[2]], v[tp[0]], v[tp[1]], v[tp[2]],
+            g1, g2, C, Edot
+        );
+
+        const label f = triFace()[t];
+        const scalar wA = triWeight()[t]*triA0()[t]/fA_[f];
+        fKappa_[f] += wA*kappa;
+        fKappaDot_[f] += wA*kappaDot;
+        fC_[f] += wA*C;
+        fEdot_[f] += wA*Edot;
+        fI_[f] += wA*thicknessCube(t)/12;
+    }
+
+    forAll(fA_, f)
+    {
         symmTensor2D me, mv;
-        moments(t, x, v, kappa, kappaDot, me, mv);
+        moments
+        (
+            f, fC_[f], fEdot_[f], fI_[f], Foam::cbrt(12*fI_[f]),
+            fKappa_[f], fKappaDot_[f], me, mv
+        );
+        W += 0.5*fA_[f]*ddot(me, fKappa_[f]);
+        P += fA_[f]*ddot(mv, fKappaDot_[f]);
+        fM_[f] = me + mv;
+    }
 
+    // Edge moments: d W/d Theta_i = w A m:(2 A/l_i) G_i G_i
+    forAll(tris, t)
+    {
         const scalar wA = triWeight()[t]*triA0()[t];
-        W += 0.5*wA*ddot(me, kappa);
-        P += wA*ddot(mv, kappaDot);
-
-        const symmTensor2D m = me + mv;
+        const symmTensor2D& m = fM_[triFace()[t]];
         for (label i = 0; i < 3; ++i)
         {
             M_[3*t + i] = wA*ddot(m, B_[3*t + i]);

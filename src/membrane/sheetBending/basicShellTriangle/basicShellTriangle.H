@@ -144,6 +144,17 @@ class basicShellTriangle
             mutable scalarField ThetaDot_;
             mutable scalarField M_;
 
+        // Faces: weighted reference area; work space: the mean
+        // curvature, rate, C, Edot, thickness moment and the moment
+
+            scalarField fA_;
+            mutable List<symmTensor2D> fKappa_;
+            mutable List<symmTensor2D> fKappaDot_;
+            mutable List<symmTensor2D> fC_;
+            mutable List<symmTensor2D> fEdot_;
+            mutable scalarField fI_;
+            mutable List<symmTensor2D> fM_;
+
 
     // Private Member Functions
 
@@ -157,13 +168,16 @@ class basicShellTriangle
             FixedList<vector, 4>& g
         ) const;
 
-        //- Bending moments (elastic, viscous) of triangle t per unit
-        //  curvature kappa and rate kappaDot [N]
+        //- Bending moments (elastic, viscous) of face facei [N] at its
+        //  membrane state C, Edot, thickness moment I = h0 h^2/12
+        //  [m^3] and thickness h [m], curvature kappa and rate kappaDot
         void moments
         (
-            const label t,
-            const pointField& x,
-            const vectorField& v,
+            const label facei,
+            const symmTensor2D& C,
+            const symmTensor2D& Edot,
+            const scalar I,
+            const scalar h,
             const symmTensor2D& kappa,
             const symmTensor2D& kappaDot,
             symmTensor2D& me,
