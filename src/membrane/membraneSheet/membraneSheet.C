@@ -952,6 +952,23 @@ void Foam::membraneSheet::setFaceTemperature(const scalarField& T)
 }
 
 
+bool Foam::membraneSheet::bendingActive() const
+{
+    return bending_->active();
+}
+
+
+void Foam::membraneSheet::setLayerState
+(
+    const scalarField& T,
+    const scalarField& X,
+    const label nLayers
+)
+{
+    bending_->setLayers(T, X, nLayers);
+}
+
+
 void Foam::membraneSheet::setFaceCrystallinity(const scalarField& X)
 {
     faceX_ = X;

@@ -655,6 +655,19 @@ public:
             //  crystallinity exceeds solidOnsetX for the first time
             void setFaceCrystallinity(const scalarField& X);
 
+            //- Is a bending model on (entry bending not none)?
+            bool bendingActive() const;
+
+            //- The temperature [K] and crystallinity [-] of the layers
+            //  through the thickness (face-major, nLayers a face; sheetHeat)
+            //  for the bending stiffness
+            void setLayerState
+            (
+                const scalarField& T,
+                const scalarField& X,
+                const label nLayers
+            );
+
             //- Stable time step alpha min(L_e/c_e) [s]
             scalar stableDeltaT() const;
 

@@ -323,6 +323,21 @@ Foam::tmp<Foam::scalarField> Foam::sheetHeat::meanX() const
 }
 
 
+Foam::tmp<Foam::scalarField> Foam::sheetHeat::layerX() const
+{
+    tmp<scalarField> tX(new scalarField(T_.size(), 0));
+    if (crystallisation_)
+    {
+        scalarField& X = tX.ref();
+        forAll(X, k)
+        {
+            X[k] = crystallisation_->X(theta_[k]);
+        }
+    }
+    return tX;
+}
+
+
 Foam::tmp<Foam::scalarField> Foam::sheetHeat::meanTheta() const
 {
     const label N = nLayers_;

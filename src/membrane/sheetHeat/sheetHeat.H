@@ -181,6 +181,17 @@ public:
         //- Mean temperature of every face [K]
         tmp<scalarField> meanT() const;
 
+        //- Layer temperatures [K], face-major (facei*nLayers + j, layer
+        //  0 on the +n side)
+        const scalarField& layerT() const
+        {
+            return T_;
+        }
+
+        //- Relative crystallinity of every layer [-], face-major (0
+        //  without crystallisation)
+        tmp<scalarField> layerX() const;
+
         //- Mean relative crystallinity of every face [-] (0 without
         //  crystallisation)
         tmp<scalarField> meanX() const;

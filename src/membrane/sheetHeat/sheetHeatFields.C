@@ -110,6 +110,13 @@ Foam::sheetHeatFields::sheetHeatFields
         heatPtr_->readState(*state);
     }
     sheet.setFaceTemperature(heatPtr_->meanT());
+    if (sheet.bendingActive())
+    {
+        sheet.setLayerState
+        (
+            heatPtr_->layerT(), heatPtr_->layerX(), heatPtr_->nLayers()
+        );
+    }
 }
 
 
@@ -127,6 +134,14 @@ void Foam::sheetHeatFields::advance
     if (crystallises_)
     {
         sheet.setFaceCrystallinity(heatPtr_->meanX());
+    }
+    if (sheet.bendingActive())
+    {
+        // The layers weight the bending stiffness through the thickness
+        sheet.setLayerState
+        (
+            heatPtr_->layerT(), heatPtr_->layerX(), heatPtr_->nLayers()
+        );
     }
 }
 

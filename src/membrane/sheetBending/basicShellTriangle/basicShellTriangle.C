@@ -152,7 +152,7 @@ void Foam::sheetBendings::basicShellTriangle::moments
         const symmTensor2D dC = (2*eps_/k)*kappa;
         law.bendingStress(C + dC, Edot, fp, rp);
         law.bendingStress(C - dC, Edot, fp, rm);
-        me = (I*k/(2*eps_))*(rp.S - rm.S);
+        me = (fLayerE_[facei]*I*k/(2*eps_))*(rp.S - rm.S);
     }
 
     // Viscous: S(Edot + z kappaDot), linearised about the membrane's
@@ -165,7 +165,7 @@ void Foam::sheetBendings::basicShellTriangle::moments
         const symmTensor2D dE = (de/kd)*kappaDot;
         law.bendingStress(C, Edot + dE, fp, rp);
         law.bendingStress(C, Edot - dE, fp, rm);
-        mv = (I*kd/(2*de))*(rp.S - rm.S);
+        mv = (fLayerV_[facei]*I*kd/(2*de))*(rp.S - rm.S);
     }
 }
 
@@ -312,6 +312,8 @@ Foam::sheetBendings::basicShellTriangle::basicShellTriangle
     fEdot_.setSize(nFaces);
     fI_.setSize(nFaces);
     fM_.setSize(nFaces);
+    fLayerE_.setSize(nFaces, 1);
+    fLayerV_.setSize(nFaces, 1);
 
     Info<< "    " << typeName << "Coeffs { clampedEdges "
         << clampedEdges << (coeffs.found("clampedEdges") ? "" : " (default)")
@@ -435,6 +437,49 @@ void Foam::sheetBendings::basicShellTriangle::addForces
 }
 
 
+void Foam::sheetBendings::basicShellTriangle::setLayers
+(
+    const scalarField& T,
+    const scalarField& X,
+    const label N
+)
+{
+    if (N < 2)
+    {
+        return;
+    }
+
+    // Weights int z^2 dz/(h^3/12) of the layers, z/h from 1/2 (+n) down
+    scalarField w(N);
+    for (label j = 0; j < N; ++j)
+    {
+        const scalar zt = 0.5 - scalar(j)/N;
+        const scalar zb = 0.5 - scalar(j + 1)/N;
+        w[j] = 4*(pow3(zt) - pow3(zb));
+    }
+
+    const membraneLaw& law = sheet_.law();
+    forAll(fLayerE_, f)
+    {
+        const membraneLaw::facePoint fp = lawPoint(f);
+        const scalar Em = law.waveModulus(fp, 1, 1);
+        const scalar etam = law.restViscosity(fp);
+        scalar E = 0;
+        scalar eta = 0;
+        for (label j = 0; j < N; ++j)
+        {
+            membraneLaw::facePoint fj = fp;
+            fj.T = T[f*N + j];
+            fj.X = X[f*N + j];
+            E += w[j]*law.waveModulus(fj, 1, 1);
+            eta += w[j]*law.restViscosity(fj);
+        }
+        fLayerE_[f] = (Em > VSMALL ? E/Em : 1);
+        fLayerV_[f] = (etam > VSMALL ? eta/etam : 1);
+    }
+}
+
+
 Foam::scalar Foam::sheetBendings::basicShellTriangle::deltaT
 (
     const label t,
@@ -456,9 +501,13 @@ Foam::scalar Foam::sheetBendings::basicShellTriangle::deltaT
     const scalar L2 = sqr(L);
 
     // The beam's central-difference bound: lambda_max = 16 D/(rho h L^4)
+    const label f = triFace()[t];
     const scalar omega =
-        4*Foam::sqrt(max(law.waveModulus(fp, l1, l2), 0)*I/rhoH)/L2;
-    const scalar cb = 16*4*triEta()[t]*I/(rhoH*sqr(L2));
+        4*Foam::sqrt
+        (
+            max(fLayerE_[f]*law.waveModulus(fp, l1, l2), 0)*I/rhoH
+        )/L2;
+    const scalar cb = 16*4*fLayerV_[f]*triEta()[t]*I/(rhoH*sqr(L2));
 
     return 2/(Foam::sqrt(sqr(omega) + sqr(0.5*cb)) + 0.5*cb + VSMALL);
 }

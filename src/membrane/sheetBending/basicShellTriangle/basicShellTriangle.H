@@ -155,6 +155,11 @@ class basicShellTriangle
             mutable scalarField fI_;
             mutable List<symmTensor2D> fM_;
 
+        //- Through-thickness layers (sheetHeat): the elastic and the
+        //  viscous moment of every face over those at its mean state
+            scalarField fLayerE_;
+            scalarField fLayerV_;
+
 
     // Private Member Functions
 
@@ -223,6 +228,16 @@ public:
             scalar& W,
             scalar& P
         ) const;
+
+        //- The layers weight the moments: sum_k w_k M(T_k, X_k)/M(T, X),
+        //  w_k = int z^2 dz of layer k over h^3/12, M the law's wave
+        //  modulus (elastic) and rest viscosity (viscous)
+        virtual void setLayers
+        (
+            const scalarField& T,
+            const scalarField& X,
+            const label nLayers
+        );
 
         virtual scalar deltaT
         (

@@ -195,6 +195,17 @@ public:
             scalar& P
         ) const = 0;
 
+        //- The temperature [K] and crystallinity [-] of nLayers layers
+        //  through the thickness of every face (face-major; sheetHeat);
+        //  default: ignored
+        virtual void setLayers
+        (
+            const scalarField& T,
+            const scalarField& X,
+            const label nLayers
+        )
+        {}
+
         //- Stable step of the bending of triangle ti [s] (GREAT: none),
         //  L its smallest height [m], c the mass damping [1/s]
         virtual scalar deltaT
