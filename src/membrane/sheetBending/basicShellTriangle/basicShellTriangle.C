@@ -312,6 +312,19 @@ Foam::sheetBendings::basicShellTriangle::basicShellTriangle
     fEdot_.setSize(nFaces);
     fI_.setSize(nFaces);
     fM_.setSize(nFaces);
+    fOwn_.setSize(nFaces, false);
+    forAll(hOpp_, h)
+    {
+        if (hOpp_[h] < 0)
+        {
+            fOwn_[triFace()[hTri_[h]]] = true;
+        }
+    }
+    tKappa_.setSize(nTri);
+    tKappaDot_.setSize(nTri);
+    tC_.setSize(nTri);
+    tEdot_.setSize(nTri);
+    tM_.setSize(nTri, Zero);
     fLayerE_.setSize(nFaces, 1);
     fLayerV_.setSize(nFaces, 1);
 
@@ -387,6 +400,10 @@ void Foam::sheetBendings::basicShellTriangle::addForces
         );
 
         const label f = triFace()[t];
+        tKappa_[t] = kappa;
+        tKappaDot_[t] = kappaDot;
+        tC_[t] = C;
+        tEdot_[t] = Edot;
         const scalar wA = triWeight()[t]*triA0()[t]/fA_[f];
         fKappa_[f] += wA*kappa;
         fKappaDot_[f] += wA*kappaDot;
@@ -397,6 +414,10 @@ void Foam::sheetBendings::basicShellTriangle::addForces
 
     forAll(fA_, f)
     {
+        if (fOwn_[f])
+        {
+            continue;
+        }
         symmTensor2D me, mv;
         moments
         (
@@ -408,11 +429,33 @@ void Foam::sheetBendings::basicShellTriangle::addForces
         fM_[f] = me + mv;
     }
 
+    // The triangles of the faces on a clamped edge
+    forAll(tris, t)
+    {
+        const label f = triFace()[t];
+        if (!fOwn_[f])
+        {
+            continue;
+        }
+        const scalar I = thicknessCube(t)/12;
+        symmTensor2D me, mv;
+        moments
+        (
+            f, tC_[t], tEdot_[t], I, Foam::cbrt(12*I),
+            tKappa_[t], tKappaDot_[t], me, mv
+        );
+        const scalar wA = triWeight()[t]*triA0()[t];
+        W += 0.5*wA*ddot(me, tKappa_[t]);
+        P += wA*ddot(mv, tKappaDot_[t]);
+        tM_[t] = me + mv;
+    }
+
     // Edge moments: d W/d Theta_i = w A m:(2 A/l_i) G_i G_i
     forAll(tris, t)
     {
         const scalar wA = triWeight()[t]*triA0()[t];
-        const symmTensor2D& m = fM_[triFace()[t]];
+        const label f = triFace()[t];
+        const symmTensor2D& m = fOwn_[f] ? tM_[t] : fM_[f];
         for (label i = 0; i < 3; ++i)
         {
             M_[3*t + i] = wA*ddot(m, B_[3*t + i]);

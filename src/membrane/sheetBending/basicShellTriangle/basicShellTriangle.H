@@ -148,6 +148,16 @@ class basicShellTriangle
         // curvature, rate, C, Edot, thickness moment and the moment
 
             scalarField fA_;
+
+            //- Faces on a clamped edge: their triangles' own curvature
+            //  (the face mean is soft there: the mean of the ghosts'
+            //  rotations cancels for a mode alternating along the edge)
+            boolList fOwn_;
+            mutable List<symmTensor2D> tKappa_;
+            mutable List<symmTensor2D> tKappaDot_;
+            mutable List<symmTensor2D> tC_;
+            mutable List<symmTensor2D> tEdot_;
+            mutable List<symmTensor2D> tM_;
             mutable List<symmTensor2D> fKappa_;
             mutable List<symmTensor2D> fKappaDot_;
             mutable List<symmTensor2D> fC_;
