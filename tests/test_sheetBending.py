@@ -174,7 +174,7 @@ bending basicShellTriangle;
 
 def test_cantilever_own_weight(tmp_path, foam_env):
     """Tip deflection within 2% at the default mesh, 20 faces (issue 18;
-    measured +0.99%: second order, see the mesh study)."""
+    measured +0.49%: second order, see the mesh study)."""
     log, err = cantilever(foam_env, tmp_path, 20)
     assert "bending basicShellTriangle" in log
     assert "clampedEdges clamped (default)" in log
@@ -185,7 +185,7 @@ def test_cantilever_own_weight(tmp_path, foam_env):
 @pytest.mark.slow
 def test_cantilever_order(tmp_path, foam_env):
     """Error and observed order on 10, 20, 40 faces: second order
-    (measured 4.0%, 0.99%, 0.25%: orders 2.0, 2.0); band 1.8 to 2.2."""
+    (measured +1.9%, +0.49%, +0.12%: orders 1.96, 1.99); band 1.8 to 2.2."""
     errs = [cantilever(foam_env, tmp_path, n)[1] for n in (10, 20, 40)]
     print("cantilever errors", errs)
     orders = [np.log2(errs[i] / errs[i + 1]) for i in range(2)]
@@ -268,10 +268,10 @@ def test_plate_order(tmp_path, foam_env):
 def test_clamped_plate(tmp_path, foam_env):
     """Clamped edges (ghost triangles): centre deflection against
     Timoshenko's table 35, w = 0.00126 p a^4/D, on 8, 16, 32 faces a side.
-    Too soft on coarse meshes (measured +31%, +9.0%, see the log for 32:
+    Too soft on coarse meshes (measured +31%, +9.0%, +2.7%:
     the clamped edge is the weak point of the face-mean curvature, see
     src/membrane/README.md), converging with order above 1.6 (measured
-    1.8); the finest within 4%."""
+    1.78, 1.74); the finest within 4%."""
     errs = []
     for n in (8, 16, 32):
         p, D, log, mon = plate(foam_env, tmp_path, n, "clamped", 0.03)
@@ -329,3 +329,21 @@ def test_inflation_with_bending(tmp_path, foam_env):
     print("pole height errors with bending:", errors)
     for pk, e in errors.items():
         assert abs(e) < 0.02, (pk, e)
+
+
+def test_bending_needs_explicit(tmp_path, foam_env):
+    """The implicit schemes have no bending tangent yet: bending with
+    integration quasiStatic stops with a message naming the entries."""
+    case = rect_case(tmp_path / "implicit", 4, 1, CL, CB, CT, """
+clampedPatches (left);
+gravity (0 0 -1);
+planeStrainDirection (0 1 0);
+bending basicShellTriangle;
+integration quasiStatic;
+""", endTime=1e-3)
+    for app in ["blockMesh", "makeFaMesh"]:
+        run_app(foam_env, [app], case)
+    proc = run_app(foam_env, ["membraneFormingFoam"], case, check=False)
+    assert proc.returncode != 0
+    assert "needs integration explicit" in proc.stdout
+    assert "membraneProperties" in proc.stdout

@@ -200,6 +200,27 @@ Foam::sheetBendings::basicShellTriangle::basicShellTriangle
             << exit(FatalIOError);
     }
 
+    // The implicit schemes' tangent is the membrane triangles': without
+    // the bending part their Newton iteration has no out-of-plane
+    // stiffness on a flat sheet
+    const entry* integration = dict.findEntry("integration");
+    if
+    (
+        integration
+     && !(
+            integration->isStream()
+         && integration->stream().size() == 1
+         && integration->stream()[0].isWord()
+         && integration->stream()[0].wordToken() == "explicit"
+        )
+    )
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry bending " << typeName << " of " << dict.name()
+            << " needs integration explicit: the implicit schemes do not "
+            << "have the bending tangent yet" << exit(FatalIOError);
+    }
+
     const List<FixedList<label, 3>>& tris = triPoints();
     const List<FixedList<vector2D, 3>>& G = triGrad();
     const pointField& X = X0();

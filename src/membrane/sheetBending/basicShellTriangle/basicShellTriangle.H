@@ -76,9 +76,14 @@ Description
     D_e = M h0 h^2/12 (M the law's wave modulus), D_v = 4 eta h0 h^2/12;
     membraneSheet takes 1/(1/dt_m + 1/dt_b) with the membrane's dt_m.
 
-    The implicit schemes see the bending forces, not their tangent (the
-    element tangent is that of the membrane triangles): the Newton
-    iteration converges more slowly with bending.
+    Explicit integration only (integration explicit or absent; else a
+    FatalIOError): the implicit schemes' element tangent is that of the
+    membrane triangles, without the bending part.
+
+    Through-thickness layers (sheetHeat, nLayers > 1): the elastic and
+    viscous moments of a face are scaled by sum_k w_k M(T_k, X_k)/M(T, X)
+    at every heat step, w_k = int z^2 dz/(h^3/12) of layer k and M the
+    law's wave modulus, respectively rest viscosity.
 
 Usage
     \verbatim
