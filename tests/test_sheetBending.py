@@ -169,13 +169,21 @@ bending basicShellTriangle;
     # at rest: a residual oscillation of relative amplitude < 1e-3
     assert mon["kineticEnergy"][-1] < 1e-6 * mon["internalEnergy"][-1]
     # the tip, the largest displacement (its axial part is O(w^2/L))
-    return log, mon["maxDisplacement"][-1] / cantilever_reference() - 1
+    return log, mon["maxDisplacement"][-1] / cantilever_reference() - 1, mon
 
 
 def test_cantilever_own_weight(tmp_path, foam_env):
     """Tip deflection within 2% at the default mesh, 20 faces (issue 18;
-    measured +0.49%: second order, see the mesh study)."""
-    log, err = cantilever(foam_env, tmp_path, 20)
+    measured +0.49%: second order, see the mesh study).  The bending
+    energy is that of its forces: W_ext = U + K + D within 1e-5 of W_ext
+    (measured 3.5e-8), and at rest under the dead load U = W_ext/2
+    (Clapeyron, linear elastic) within 1e-4 (measured 0.4999963)."""
+    log, err, mon = cantilever(foam_env, tmp_path, 20)
+    W = mon["externalWork"]
+    balance = (mon["internalEnergy"] + mon["kineticEnergy"]
+               + mon["dissipatedEnergy"])
+    assert np.max(np.abs(W - balance)) < 1e-5 * np.max(np.abs(W))
+    assert mon["internalEnergy"][-1] / W[-1] == pytest.approx(0.5, abs=1e-4)
     assert "bending basicShellTriangle" in log
     assert "clampedEdges clamped (default)" in log
     print("cantilever error", err)
