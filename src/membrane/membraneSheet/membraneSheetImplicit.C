@@ -67,6 +67,11 @@ Foam::point Foam::membraneSheet::prescribedPosition
     {
         return loads_.clampedPosition(X0_[i], t);
     }
+    if (!clamped_[i] && stuck(i))
+    {
+        // A node stuck to a moving tool moves with it
+        return contact_->stuckPosition(i, t);
+    }
     return x_[i];
 }
 

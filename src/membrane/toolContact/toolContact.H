@@ -280,6 +280,13 @@ public:
                  && tools_[nodeTool_[i]].law().stick();
             }
 
+            //- The position at time t of node i stuck to its tool [m]
+            point stuckPosition(const label i, const scalar t) const
+            {
+                return
+                    stickPosition_[i] + tools_[nodeTool_[i]].displacement(t);
+            }
+
             //- Work of the contact forces [J]
             scalar work() const
             {

@@ -82,6 +82,7 @@ Foam::scalar Foam::toolContact::setPenaltyContact
 
     forAll(x, i)
     {
+        const label k0 = nodeTool_[i];
         nodeTool_[i] = -1;
         forAll(tools_, k)
         {
@@ -102,6 +103,11 @@ Foam::scalar Foam::toolContact::setPenaltyContact
             }
             if (nodeTool_[i] < 0)
             {
+                // A law that sticks holds the node where it touched
+                if (k != k0 && tools_[k].law().stick())
+                {
+                    stickPosition_[i] = x[i] - tools_[k].displacement(t);
+                }
                 nodeTool_[i] = k;
                 nodeContactNormal_[i] = n;
                 if (nodeContactTime_[i] < 0)

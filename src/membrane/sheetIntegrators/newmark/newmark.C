@@ -196,19 +196,33 @@ bool Foam::sheetIntegrators::newmark::advance
     const vector b3 = b1 ^ b2;
     const FixedList<vector, 3> basis({b1, b2, b3});
 
-    labelList dof0(n, -1);
-    label nDof = 0;
+    // Clamped and stuck nodes are prescribed; the free directions of the
+    // others from the contact model (a node held on a tool slides in its
+    // tangent plane), numbered by numberDofs
     boolList fixed(n, false);
-    forAll(dof0, i)
+    forAll(fixed, i)
     {
-        if (sheet.clamped()[i] || sheet.nodeStuck(i))
-        {
-            fixed[i] = true;
-            continue;
-        }
-        dof0[i] = nDof;
-        nDof += nPerNode;
+        fixed[i] = (sheet.clamped()[i] || sheet.nodeStuck(i));
     }
+    labelList dof0(n, -1);
+    labelList nFree(n, 0);
+    List<FixedList<vector, 3>> nodeBasis(n, basis);
+    label nDof = 0;
+    auto numberDofs = [&]()
+    {
+        nDof = 0;
+        forAll(dof0, i)
+        {
+            dof0[i] = -1;
+            nFree[i] = 0;
+            if (fixed[i]) continue;
+            nFree[i] =
+                contact_->freeDirections(i, basis, nPerNode, nodeBasis[i]);
+            if (nFree[i] == 0) continue;
+            dof0[i] = nDof;
+            nDof += nFree[i];
+        }
+    };
 
     // The acceleration at t from the equation of motion (0 on a tool)
     vectorField a0(n, Zero);
@@ -261,12 +275,17 @@ bool Foam::sheetIntegrators::newmark::advance
             {
                 v1[i] = (x[i] - x0[i])/dt;
             }
+            if (!fixed[i])
+            {
+                contact_->constrainKinematics(i, v0[i], t1, v1[i], a1[i]);
+            }
         }
     };
 
     // Residual on the dofs at positions x; the force scale of the
     // convergence test
-    eVec R(nDof);
+    eVec R;
+    vectorField rInt(n, Zero);
     scalar fScale = 0;
     scalar dVol = 0;
     auto residual = [&](const pointField& x) -> scalar
@@ -294,26 +313,30 @@ bool Foam::sheetIntegrators::newmark::advance
         const vectorField& fi = sheet.internalForces();
         const vectorField& fe = sheet.externalForces();
         scalar si = 0, se = 0, sa = 0;
+        R.resize(nDof);
         forAll(x, i)
         {
-            if (dof0[i] < 0) continue;
+            if (fixed[i]) continue;
             vector r = fi[i] - fe[i];
-            if (penalty)
-            {
-                r -= contact_->force(i, x[i], v1[i], t1);
-            }
             vector ma(Zero);
             if (inertia_)
             {
                 ma = m[i]*(a1[i] + c*v1[i]);
                 r += ma;
             }
-            for (label k = 0; k < nPerNode; ++k)
+            rInt[i] = r;
+            if (dof0[i] < 0) continue;
+            if (penalty)
             {
-                R(dof0[i] + k) = r & basis[k];
-                si += sqr(fi[i] & basis[k]);
-                se += sqr(fe[i] & basis[k]);
-                sa += sqr(ma & basis[k]);
+                r -= contact_->force(i, x[i], v1[i], t1, rInt[i]);
+            }
+            const FixedList<vector, 3>& bi = nodeBasis[i];
+            for (label k = 0; k < nFree[i]; ++k)
+            {
+                R(dof0[i] + k) = r & bi[k];
+                si += sqr(fi[i] & bi[k]);
+                se += sqr(fe[i] & bi[k]);
+                sa += sqr(ma & bi[k]);
             }
         }
         fScale = Foam::sqrt(max(si, max(se, sa)));
@@ -363,6 +386,11 @@ bool Foam::sheetIntegrators::newmark::advance
         }
     }
 
+    // The nodes held on the tools (and the new penetrations of the
+    // predictor) on their constraints, then the dofs
+    contact_->project(x, t1, true);
+    numberDofs();
+
     scalar r = residual(x);
     if (!(r < GREAT))
     {
@@ -390,10 +418,12 @@ bool Foam::sheetIntegrators::newmark::advance
      && (r <= tolerance_*fScale || r < VSMALL);
     bool smallStep = false;
     label iter = 0;
+    label iterPass = 0;
 
-    while (!converged && iter < maxIterations_)
+    while (!converged && iterPass < maxIterations_)
     {
         ++iter;
+        ++iterPass;
 
         // The tangent on the dofs
         triplets.clear();
@@ -402,7 +432,7 @@ bool Foam::sheetIntegrators::newmark::advance
         forAll(x, i)
         {
             if (dof0[i] < 0) continue;
-            for (label k = 0; k < nPerNode; ++k)
+            for (label k = 0; k < nFree[i]; ++k)
             {
                 triplets.emplace_back
                 (
@@ -437,12 +467,14 @@ bool Foam::sheetIntegrators::newmark::advance
                                 Kab(p, q) = Ke(3*a + p, 3*b + q);
                             }
                         }
-                        for (label k = 0; k < nPerNode; ++k)
+                        const FixedList<vector, 3>& ba = nodeBasis[tp[a]];
+                        const FixedList<vector, 3>& bb = nodeBasis[tp[b]];
+                        for (label k = 0; k < nFree[tp[a]]; ++k)
                         {
-                            const vector Kb = Kab.T() & basis[k];
-                            for (label l = 0; l < nPerNode; ++l)
+                            const vector Kb = Kab.T() & ba[k];
+                            for (label l = 0; l < nFree[tp[b]]; ++l)
                             {
-                                const scalar kkl = Kb & basis[l];
+                                const scalar kkl = Kb & bb[l];
                                 // row k of a, column l of b
                                 triplets.emplace_back(da + k, db + l, kkl);
                                 if (a == b && k == l)
@@ -505,14 +537,15 @@ bool Foam::sheetIntegrators::newmark::advance
                 {
                     continue;
                 }
-                for (label k = 0; k < nPerNode; ++k)
+                const FixedList<vector, 3>& bi = nodeBasis[i];
+                for (label k = 0; k < nFree[i]; ++k)
                 {
-                    const vector Kb = Kc.T() & basis[k];
-                    for (label l = 0; l < nPerNode; ++l)
+                    const vector Kb = Kc.T() & bi[k];
+                    for (label l = 0; l < nFree[i]; ++l)
                     {
                         triplets.emplace_back
                         (
-                            dof0[i] + k, dof0[i] + l, Kb & basis[l]
+                            dof0[i] + k, dof0[i] + l, Kb & bi[l]
                         );
                     }
                 }
@@ -554,11 +587,11 @@ bool Foam::sheetIntegrators::newmark::advance
                 forAll(x, i)
                 {
                     if (dof0[i] < 0) continue;
-                    for (label k = 0; k < nPerNode; ++k)
+                    for (label k = 0; k < nFree[i]; ++k)
                     {
                         B(dof0[i] + k, 0) = -R(dof0[i] + k);
-                        B(dof0[i] + k, 1) = fp[i] & basis[k];
-                        g(dof0[i] + k) = gV[i] & basis[k];
+                        B(dof0[i] + k, 1) = fp[i] & nodeBasis[i][k];
+                        g(dof0[i] + k) = gV[i] & nodeBasis[i][k];
                     }
                 }
                 ok = linearSolver_->solveColumns(Ks, B, X);
@@ -591,11 +624,12 @@ bool Foam::sheetIntegrators::newmark::advance
                 forAll(x, i)
                 {
                     if (dof0[i] < 0) continue;
-                    for (label k = 0; k < nPerNode; ++k)
+                    for (label k = 0; k < nFree[i]; ++k)
                     {
-                        x[i] += du(dof0[i] + k)*basis[k];
+                        x[i] += du(dof0[i] + k)*nodeBasis[i][k];
                     }
                 }
+                contact_->project(x, t1, false);
                 r = residual(x);
                 // ... only near the solution (a stiff contact or a
                 // singular tangent makes small corrections far from it)
@@ -619,11 +653,13 @@ bool Foam::sheetIntegrators::newmark::advance
                     forAll(x, i)
                     {
                         if (dof0[i] < 0) continue;
-                        for (label k = 0; k < nPerNode; ++k)
+                        for (label k = 0; k < nFree[i]; ++k)
                         {
-                            x[i] += (lambda*du(dof0[i] + k))*basis[k];
+                            x[i] +=
+                                (lambda*du(dof0[i] + k))*nodeBasis[i][k];
                         }
                     }
+                    contact_->project(x, t1, false);
                     r = residual(x);
                     if (r < GREAT && merit(r) < (1 - 1e-4*lambda)*rStart)
                     {
@@ -661,6 +697,28 @@ bool Foam::sheetIntegrators::newmark::advance
         history.append(r);
         converged =
             (r <= tolerance_*fScale || smallStep) && volumeConverged();
+
+        // Converged with this active set of the tools: update it (the
+        // nodes the tools pull released, new penetrations held) and
+        // solve again with the new constraints
+        if (converged)
+        {
+            const label changed = contact_->update(x, rInt, t1);
+            if (changed < 0)
+            {
+                converged = false;
+                break;
+            }
+            if (changed > 0)
+            {
+                numberDofs();
+                r = residual(x);
+                history.append(r);
+                converged = false;
+                smallStep = false;
+                iterPass = 0;
+            }
+        }
     }
 
     nIterations_ += iter;

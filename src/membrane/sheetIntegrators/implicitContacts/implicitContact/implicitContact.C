@@ -40,7 +40,8 @@ const Foam::vector& Foam::implicitContact::force
     const label,
     const point&,
     const vector&,
-    const scalar
+    const scalar,
+    const vector&
 )
 {
     return vector::zero;

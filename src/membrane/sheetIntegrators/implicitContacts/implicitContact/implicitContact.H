@@ -25,6 +25,8 @@ Description
         contact     kinematic;  // default: after the converged step, as
                                 // in the explicit scheme
                                 // | penalty: in the Newton iteration
+                                // | activeSet: constraints in the
+                                // Newton iteration
     \endverbatim
 
     The scheme calls, in every step: start (true: the model acts in the
@@ -121,14 +123,69 @@ public:
         )
         {}
 
-        //- The contact force on node i at x, v at time t1 [N]
+        //- The contact force on node i at x, v at time t1 [N]; rInt:
+        //  the node's residual without contact (the force the tools
+        //  must balance)
         virtual const vector& force
         (
             const label i,
             const point& x,
             const vector& v,
-            const scalar t1
+            const scalar t1,
+            const vector& rInt
         );
+
+        //- The free directions of node i (not clamped or stuck): the
+        //  scheme's nPerNode directions basis, or fewer (a node held on a
+        //  tool: its tangent plane); returns their number, nodeBasis
+        virtual label freeDirections
+        (
+            const label i,
+            const FixedList<vector, 3>& basis,
+            const label nPerNode,
+            FixedList<vector, 3>& nodeBasis
+        ) const
+        {
+            nodeBasis = basis;
+            return nPerNode;
+        }
+
+        //- The scheme's velocity v1 and acceleration a1 at the end of
+        //  the step dt of node i (start velocity v0) made consistent with
+        //  its constraint: a node held on a tool moves normally with it
+        //  (a perfectly plastic landing, no rebound)
+        virtual void constrainKinematics
+        (
+            const label i,
+            const vector& v0,
+            const scalar t1,
+            vector& v1,
+            vector& a1
+        ) const
+        {}
+
+        //- Put the nodes held on the tools back on their constraint after
+        //  a Newton update of x (time t1); activate: also hold the nodes
+        //  that penetrate a tool.  True if the held set changed
+        virtual bool project(pointField& x, const scalar t1, const bool activate)
+        {
+            return false;
+        }
+
+        //- At the converged positions x of the step (rInt: the residual
+        //  without contact of every node): release the nodes the tools
+        //  pull and hold the new penetrations.  1: the held set changed
+        //  (the scheme solves again), 0: it did not, -1: it still
+        //  changes after the model's number of solves (cut the step)
+        virtual label update
+        (
+            pointField& x,
+            const vectorField& rInt,
+            const scalar t1
+        )
+        {
+            return 0;
+        }
 
         //- The tangent block -df/dx of node i (dv/dx = dvdx); false
         //  where no tool acts on the node within the step

@@ -114,7 +114,8 @@ const Foam::vector& Foam::implicitContacts::penalty::force
     const label i,
     const point& x,
     const vector& v,
-    const scalar t1
+    const scalar t1,
+    const vector&
 )
 {
     if (kappa_[i] > 0)

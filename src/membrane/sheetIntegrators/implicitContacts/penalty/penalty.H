@@ -131,7 +131,8 @@ public:
             const label i,
             const point& x,
             const vector& v,
-            const scalar t1
+            const scalar t1,
+            const vector& rInt
         );
 
         virtual bool tangent
