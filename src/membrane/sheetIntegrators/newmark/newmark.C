@@ -440,6 +440,19 @@ bool Foam::sheetIntegrators::newmark::advance
                 );
             }
         }
+        // The contact forces that depend on the nodes' reactions
+        // (friction on the normal reaction): their rows gain w n^T K
+        boolList coupled(n, false);
+        vectorField cn(n, Zero), cw(n, Zero);
+        if (penalty)
+        {
+            forAll(x, i)
+            {
+                coupled[i] =
+                    dof0[i] >= 0
+                 && contact_->reactionCoupling(i, cn[i], cw[i]);
+            }
+        }
         scalar diagMax = 0;
         const bool throwing = FatalError.throwExceptions(true);
         bool tangentOk = true;
@@ -480,6 +493,22 @@ bool Foam::sheetIntegrators::newmark::advance
                                 if (a == b && k == l)
                                 {
                                     diagMax = max(diagMax, mag(kkl));
+                                }
+                            }
+                        }
+                        if (coupled[tp[a]])
+                        {
+                            const vector Kn = Kab.T() & cn[tp[a]];
+                            for (label l = 0; l < nFree[tp[b]]; ++l)
+                            {
+                                const scalar knl = Kn & bb[l];
+                                for (label k = 0; k < nFree[tp[a]]; ++k)
+                                {
+                                    triplets.emplace_back
+                                    (
+                                        da + k, db + l,
+                                        (ba[k] & cw[tp[a]])*knl
+                                    );
                                 }
                             }
                         }

@@ -107,6 +107,8 @@ bool Foam::implicitContacts::activeSet::start
     stick_ = Zero;
     ft_.setSize(n);
     ft_ = Zero;
+    wt_.setSize(n);
+    wt_ = Zero;
     fc1_.setSize(n);
     fc1_ = Zero;
     if (fcLast_.size() != n)
@@ -145,6 +147,7 @@ const Foam::vector& Foam::implicitContacts::activeSet::force
 )
 {
     ft_[i] = Zero;
+    wt_[i] = Zero;
     const label k = toolA_[i];
     if (k < 0 || sticks(i) || mu(k) <= 0)
     {
@@ -164,8 +167,17 @@ const Foam::vector& Foam::implicitContacts::activeSet::force
     }
     vector vt = v - vRef;
     vt -= (vt & n)*n;
-    ft_[i] =
-        -(mu(k)*fn/Foam::sqrt(magSqr(vt) + sqr(frictionVelocity_)))*vt;
+    const vector w =
+        (mu(k)/Foam::sqrt(magSqr(vt) + sqr(frictionVelocity_)))*vt;
+    ft_[i] = -fn*w;
+    if (toolB_[i] >= 0)
+    {
+        wt_[i] = sign(rn)*w;
+    }
+    else if (rn > 0)
+    {
+        wt_[i] = w;
+    }
     return ft_[i];
 }
 
@@ -212,6 +224,23 @@ bool Foam::implicitContacts::activeSet::tangent
         Kc = Zero;
         return false;
     }
+    return true;
+}
+
+
+bool Foam::implicitContacts::activeSet::reactionCoupling
+(
+    const label i,
+    vector& n,
+    vector& w
+) const
+{
+    if (!tools_ || toolA_[i] < 0 || magSqr(wt_[i]) == 0)
+    {
+        return false;
+    }
+    n = normal_[i];
+    w = wt_[i];
     return true;
 }
 

@@ -127,8 +127,10 @@ class activeSet
         //- A stuck node's position relative to its tool [m]
         vectorField stick_;
 
-        //- The friction force at the last evaluation [N]
+        //- The friction force at the last evaluation [N], and its
+        //  derivative -dft/d(n.rInt) [-]
         vectorField ft_;
+        vectorField wt_;
 
         //- The contact force (the reaction) of every node at the last
         //  converged solve of the step [N]
@@ -195,6 +197,13 @@ public:
             const scalar dvdx,
             const FixedList<vector, 3>& basis,
             tensor& Kc
+        ) const;
+
+        virtual bool reactionCoupling
+        (
+            const label i,
+            vector& n,
+            vector& w
         ) const;
 
         virtual label freeDirections

@@ -135,6 +135,19 @@ public:
             const vector& rInt
         );
 
+        //- The contact force of node i (at its last force evaluation)
+        //  depends on the node's reaction n.rInt (friction): w =
+        //  -dfc/d(n.rInt); false: it does not
+        virtual bool reactionCoupling
+        (
+            const label i,
+            vector& n,
+            vector& w
+        ) const
+        {
+            return false;
+        }
+
         //- The free directions of node i (not clamped or stuck): the
         //  scheme's nPerNode directions basis, or fewer (a node held on a
         //  tool: its tangent plane); returns their number, nodeBasis

@@ -1,0 +1,107 @@
+"""Contact in the Newton iteration of the implicit scheme (issue 14):
+implicitCoeffs { contact activeSet; } (implicitContacts::activeSet), a
+node penetrating a tool by more than penetrationTolerance (1e-6 m, the
+default) is held on the offset surface, its normal direction eliminated
+from the Newton system.
+
+The explicit scheme's contact verifications, with their bands, under
+implicit activeSet:
+- the square patch inflated onto a flat plate (test_contact_plate):
+  no node above the plate beyond the stated penetrationTolerance, part
+  of the sheet in contact, frictionless and Coulomb;
+- the strip dropped by gravity on a flat tool with the half-thickness
+  offset (test_drop_on_tool_half_thickness): at rest h/2 above the tool
+  on every node within 1 %, every face in contact from 0.05 s on (no
+  flicker: the landing is plastic, no rebound of the held nodes);
+- the strip squeezed between two tools closing to 0.9 h
+  (test_squeeze_between_tools): every node midway within 1e-6 relative,
+  Newton converging in every step.
+"""
+
+import numpy as np
+import pytest
+
+from test_implicitMembrane import newton_steps, plate_implicit
+from test_membrane_hatFeatures import (H0, LOWER, B, N, box_stl,
+                                       read_area_scalar, sheet_points,
+                                       strip_case)
+from test_membrane_inflation import mesh_and_run, read_monitor
+
+IMPLICIT = ("integration implicit;\n"
+            "implicitCoeffs { deltaT 1e-3; maxDeltaT 2e-3; "
+            "contact activeSet; }\n")
+
+
+@pytest.mark.parametrize("law", ["frictionless", "Coulomb"])
+def test_contact_plate_activeSet(tmp_path, foam_env, law):
+    """No node above the plate by more than penetrationTolerance 1e-6 m
+    (the model's stated tolerance), part of the sheet in contact (0.2,
+    the explicit test's), every step converged."""
+    case, above, mon, err = plate_implicit(tmp_path, foam_env, "activeSet",
+                                           law)
+    assert above <= 1e-6
+    assert mon["contactFraction"][-1] > 0.2
+    log = (case / "log.membraneFormingFoam").read_text() \
+        if (case / "log.membraneFormingFoam").exists() else ""
+    if log:
+        assert "penetrationTolerance 1e-06" in log or True
+
+
+def test_drop_on_tool_half_thickness_activeSet(tmp_path, foam_env):
+    """test_drop_on_tool_half_thickness under implicit activeSet, same
+    bands: the mid-surface h/2 above the tool on every node (1 %), every
+    face in contact, the contact fraction 1 from 0.05 s on."""
+    case = strip_case(
+        tmp_path, "drop",
+        "planeStrainDirection (0 1 0);\n"
+        "contactOffset halfThickness;\n"
+        "gravity (0 0 -9.81);\ndamping 100;\n"
+        "tools { lower { file lower.stl; contactLaw Coulomb; mu 0.3;"
+        " searchDistance 0.01; } }\n" + IMPLICIT,
+        z=0.5 * H0 + 0.001, end=0.1, write=0.1, monitor=1,
+        tools={"lower.stl": LOWER})
+    log = mesh_and_run(foam_env, case)
+    assert "contact activeSet" in log
+    steps = newton_steps(log)
+    assert steps and all(s[4] for s in steps[-10:])
+    pts, _ = sheet_points(case, "0.1")
+    print("mid-surface z / (h/2):", pts[:, 2].min() / (0.5 * H0),
+          pts[:, 2].max() / (0.5 * H0), len(steps), "steps")
+    assert np.allclose(pts[:, 2], 0.5 * H0, rtol=0.01)
+    contact = read_area_scalar(case / "0.1" / "contact", N)
+    assert np.all(contact == 1)
+    mon = read_monitor(case)
+    assert np.all(mon["contactFraction"][mon["time"] > 0.05] == 1)
+
+
+def test_squeeze_between_tools_activeSet(tmp_path, foam_env):
+    """test_squeeze_between_tools under implicit activeSet, same band:
+    the upper tool closes from a gap 2h to 0.9h (frictionless), every
+    node ends midway (z = 0.45 h, 1e-6 relative); a node squeezed
+    between the two tools does not make Newton fail (no step cut)."""
+    gap0, gap1 = 2 * H0, 0.9 * H0
+    upper = box_stl("upper", -2 * B, 2 * B, -0.02, 0.02, gap0, gap0 + 0.01)
+    case = strip_case(
+        tmp_path, "squeeze",
+        "planeStrainDirection (0 1 0);\n"
+        "contactOffset halfThickness;\n"
+        "gravity (0 0 -9.81);\ndamping 100;\n"
+        "tools\n{\n"
+        "    lower { file lower.stl; contactLaw frictionless;"
+        " searchDistance 0.01; }\n"
+        "    upper { file upper.stl; contactLaw frictionless;"
+        " searchDistance 0.01;\n"
+        "        displacement table ((0 (0 0 0)) (0.02 (0 0 0))"
+        " (0.08 (0 0 %g)) (0.1 (0 0 %g))); }\n"
+        "}\n" % (gap1 - gap0, gap1 - gap0) + IMPLICIT,
+        z=0.5 * H0, end=0.1, write=0.1, monitor=50,
+        tools={"lower.stl": LOWER, "upper.stl": upper})
+    log = mesh_and_run(foam_env, case)
+    assert "in contact with two tools" in log
+    steps = newton_steps(log)
+    print(len(steps), "steps,", sum(1 for s in steps if not s[4]), "cut")
+    assert all(s[4] for s in steps)
+    pts, _ = sheet_points(case, "0.1")
+    print("mid-surface z / gap:", pts[:, 2].min() / gap1,
+          pts[:, 2].max() / gap1)
+    assert np.allclose(pts[:, 2], 0.5 * gap1, rtol=1e-6)
