@@ -47,7 +47,16 @@ Description
       frictionVelocity; its tangent by central differences; a node within
       penetrationTolerance of the offset surface is in contact (heat),
       larger penetrations are logged.  Not for perfectStick.  On the hat
-      forming Newton stalls on the faceted tools (see the README).
+      forming Newton stalls on the faceted tools (see the README);
+    - activeSet: constraints in the Newton iteration: a node penetrating
+      a tool is held on its offset surface, its normal direction
+      eliminated from the system (each node has its own basis of free
+      directions), the node projected back after every update; the set
+      is updated at every converged solve and solved again while it
+      changes (implicitContacts::activeSet).  A node held on a tool lands
+      plastically (its normal velocity the tool's); the friction on the
+      node's normal reaction is coupled in the tangent (its rows gain
+      w n^T K).
 
     Volume control (entry volume of sheetLoads): the pressure p is an
     unknown of the step, with the constraint V(x1) = V(t1), a bordered
@@ -93,7 +102,7 @@ Description
         beta            0.25;
         gamma           0.5;
         linearSolver    direct; // LDLT | LU | BiCGSTAB | CG
-        contact         kinematic; // penalty
+        contact         kinematic; // penalty | activeSet
         penaltyFactor   1e3;    // penalty
         penetrationTolerance 1e-5; // [m] penalty
         frictionVelocity 1e-4;  // [m/s] penalty

@@ -44,8 +44,10 @@ Foam::implicitContacts::activeSet::activeSet(const dictionary& dict)
     ),
     frictionVelocity_
     (
-        formFlow::readPositiveCoeff(coeffs_, "frictionVelocity", 1e-4)
+        formFlow::readPositiveCoeff(coeffs_, "frictionVelocity", 1e-5)
     ),
+    frictionSlip_(formFlow::readPositiveCoeff(coeffs_, "frictionSlip", 1e-8)),
+    epsV_(0),
     maxPasses_(formFlow::readCount(coeffs_, "maxActiveSetPasses", 10, 1)),
     sheet_(nullptr),
     tools_(nullptr),
@@ -99,6 +101,7 @@ bool Foam::implicitContacts::activeSet::start
 
     const label n = sheet.points().size();
     dt_ = dt;
+    epsV_ = max(frictionVelocity_, frictionSlip_/dt);
     ePS_ = sheet.planeStrain() ? sheet.planeStrainDirection() : vector::zero;
     offsets_ = sheet.contactOffsets();
     normal_.setSize(n);
@@ -168,7 +171,7 @@ const Foam::vector& Foam::implicitContacts::activeSet::force
     vector vt = v - vRef;
     vt -= (vt & n)*n;
     const vector w =
-        (mu(k)/Foam::sqrt(magSqr(vt) + sqr(frictionVelocity_)))*vt;
+        (mu(k)/Foam::sqrt(magSqr(vt) + sqr(epsV_)))*vt;
     ft_[i] = -fn*w;
     if (toolB_[i] >= 0)
     {
@@ -213,7 +216,7 @@ bool Foam::implicitContacts::activeSet::tangent
     }
     vector vt = v - vRef;
     vt -= (vt & n)*n;
-    const scalar s2 = magSqr(vt) + sqr(frictionVelocity_);
+    const scalar s2 = magSqr(vt) + sqr(epsV_);
     const scalar s = Foam::sqrt(s2);
     const scalar muFn = magFt*s/max(mag(vt), VSMALL);
     const tensor P(I - sqr(n));

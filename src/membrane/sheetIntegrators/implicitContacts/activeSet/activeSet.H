@@ -30,7 +30,8 @@ Description
     a new penetration held, and the Newton iteration continues with the
     new set (at most maxActiveSetPasses solves, else the step is cut).
     - Coulomb: the regularised friction -mu f_n vt/sqrt(|vt|^2 + eps^2)
-      (eps = frictionVelocity, vt relative to the tool) in the residual
+      (eps = max(frictionVelocity, frictionSlip/dt), vt relative to the
+      tool; a stuck node creeps at most at eps) in the residual
       with f_n of the same evaluation, its tangent with f_n held;
     - frictionless: mu = 0;
     - perfectStick: a node that touches is held in all directions at its
@@ -48,7 +49,8 @@ Description
         activeSetCoeffs
         {
             penetrationTolerance 1e-6;  // [m]
-            frictionVelocity     1e-4;  // [m/s]
+            frictionVelocity     1e-5;  // [m/s]
+            frictionSlip         1e-8;  // [m]
             maxActiveSetPasses   10;
         }
     \endverbatim
@@ -94,6 +96,14 @@ class activeSet
 
         //- Regularisation velocity of the Coulomb friction [m/s]
         const scalar frictionVelocity_;
+
+        //- ... at least frictionSlip per step [m] (a tiny step would
+        //  otherwise make the friction's tangent mu f_n/(eps dt) stall
+        //  Newton)
+        const scalar frictionSlip_;
+
+        //- The regularisation velocity of the step [m/s]
+        scalar epsV_;
 
         //- Number of active-set updates of a step before it is cut
         const label maxPasses_;
