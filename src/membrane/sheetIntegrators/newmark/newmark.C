@@ -325,6 +325,15 @@ bool Foam::sheetIntegrators::newmark::advance
                 r += ma;
             }
             rInt[i] = r;
+
+            // The force scale over all the scheme's directions (a node
+            // held on a tool carries its weight in the eliminated one)
+            for (label k = 0; k < nPerNode; ++k)
+            {
+                si += sqr(fi[i] & basis[k]);
+                se += sqr(fe[i] & basis[k]);
+                sa += sqr(ma & basis[k]);
+            }
             if (dof0[i] < 0) continue;
             if (penalty)
             {
@@ -334,9 +343,6 @@ bool Foam::sheetIntegrators::newmark::advance
             for (label k = 0; k < nFree[i]; ++k)
             {
                 R(dof0[i] + k) = r & bi[k];
-                si += sqr(fi[i] & bi[k]);
-                se += sqr(fe[i] & bi[k]);
-                sa += sqr(ma & bi[k]);
             }
         }
         fScale = Foam::sqrt(max(si, max(se, sa)));
