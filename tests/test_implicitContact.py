@@ -144,3 +144,47 @@ def test_squeeze_between_tools_activeSet(tmp_path, foam_env):
     print("mid-surface z / gap:", pts[:, 2].min() / gap1,
           pts[:, 2].max() / gap1)
     assert np.allclose(pts[:, 2], 0.5 * gap1, rtol=1e-6)
+
+
+# ---------------------------------------------------------------------------
+# The coarse hat forming: implicit activeSet against explicit (slow tier)
+# ---------------------------------------------------------------------------
+
+@pytest.mark.slow
+def test_hat_forming_implicit_vs_explicit(tmp_path, foam_env):
+    """The issue's Done-when on the coarse hat forming: the tutorial
+    (integration implicit, contact activeSet) against the same case under
+    integration explicit at 8.0 s: mid-surface within 0.2 mm, thickness
+    within 1 %, T within 1 K (measured 0.118 mm, 0.153 %, 0.892 K).  About
+    6 CPU minutes, nearly all the explicit run."""
+    import re as _re
+    import shutil
+    import subprocess
+    from formflow.compareSheets import compare
+    from test_membrane_hatFeatures import HAT
+
+    def results(folder, names):
+        return [n for n in names
+                if _re.fullmatch(r"[0-9.eE+-]+", n) or n.startswith("log.")
+                or n in ("postProcessing", "triSurface", "pressDisplacement")]
+    cases = {}
+    for scheme in ("implicit", "explicit"):
+        case = tmp_path / scheme
+        shutil.copytree(HAT, case, ignore=results)
+        if scheme == "explicit":
+            props = case / "constant" / "membraneProperties"
+            text = props.read_text()
+            assert "integration     implicit;" in text
+            props.write_text(text.replace("integration     implicit;",
+                                          "integration     explicit;"))
+        subprocess.run(["./Allrun"], cwd=case, env=foam_env, check=True,
+                       capture_output=True, timeout=3000)
+        cases[scheme] = case
+    log = (cases["implicit"] / "log.membraneFormingFoam").read_text()
+    assert "contact activeSet" in log
+    assert "NOT CONVERGED" not in log
+    d = compare(cases["implicit"], cases["explicit"], "8")
+    print("implicit vs explicit at 8 s:", d)
+    assert d["dx"] < 2e-4
+    assert d["dh"] < 0.01
+    assert d["dT"] < 1.0
