@@ -32,7 +32,8 @@ Description
     - Coulomb: the regularised friction -mu f_n vt/sqrt(|vt|^2 + eps^2)
       (eps = max(frictionVelocity, frictionSlip/dt), vt relative to the
       tool; a stuck node creeps at most at eps) in the residual
-      with f_n of the same evaluation, its tangent with f_n held;
+      with f_n of the same evaluation; its tangent: the velocity term
+      and the coupling to f_n (rows w n^T K, w = mu vt/sqrt(...));
     - frictionless: mu = 0;
     - perfectStick: a node that touches is held in all directions at its
       point on the tool and moves with it (stuck in the following steps);
@@ -40,8 +41,9 @@ Description
       twice the offset (squeezed) is held on the mid-plane between them,
       with the friction of the first tool on the magnitude of its normal
       reaction; it is never released while squeezed.
-    Nodes within penetrationTolerance of the offset surface are in contact
-    (heat, the contact state); the contact work is the trapezoidal rule of
+    Nodes within penetrationTolerance plus a thousandth of the largest
+    thickness (as in the explicit scheme) of the offset surface are in
+    contact (heat, the contact state); the contact work is the trapezoidal rule of
     the reactions on the displacements.
 
     \verbatim
