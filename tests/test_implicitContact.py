@@ -22,8 +22,9 @@ import numpy as np
 import pytest
 
 from test_implicitMembrane import newton_steps, plate_implicit
-from test_membrane_hatFeatures import (H0, LOWER, B, N, box_stl,
-                                       read_area_scalar, sheet_points,
+from test_membrane_hatFeatures import (H0, LOWER, B, N, SQUEEZE_GAP1,
+                                       box_stl, read_area_scalar,
+                                       sheet_points, squeeze_strip,
                                        strip_case)
 from test_membrane_inflation import mesh_and_run, read_monitor
 
@@ -118,23 +119,8 @@ def test_squeeze_between_tools_activeSet(tmp_path, foam_env):
     the upper tool closes from a gap 2h to 0.9h (frictionless), every
     node ends midway (z = 0.45 h, 1e-6 relative); a node squeezed
     between the two tools does not make Newton fail (no step cut)."""
-    gap0, gap1 = 2 * H0, 0.9 * H0
-    upper = box_stl("upper", -2 * B, 2 * B, -0.02, 0.02, gap0, gap0 + 0.01)
-    case = strip_case(
-        tmp_path, "squeeze",
-        "planeStrainDirection (0 1 0);\n"
-        "contactOffset halfThickness;\n"
-        "gravity (0 0 -9.81);\ndamping 100;\n"
-        "tools\n{\n"
-        "    lower { file lower.stl; contactLaw frictionless;"
-        " searchDistance 0.01; }\n"
-        "    upper { file upper.stl; contactLaw frictionless;"
-        " searchDistance 0.01;\n"
-        "        displacement table ((0 (0 0 0)) (0.02 (0 0 0))"
-        " (0.08 (0 0 %g)) (0.1 (0 0 %g))); }\n"
-        "}\n" % (gap1 - gap0, gap1 - gap0) + IMPLICIT,
-        z=0.5 * H0, end=0.1, write=0.1, monitor=50,
-        tools={"lower.stl": LOWER, "upper.stl": upper})
+    gap1 = SQUEEZE_GAP1
+    case = squeeze_strip(tmp_path, IMPLICIT)
     log = mesh_and_run(foam_env, case)
     assert "in contact with two tools" in log
     steps = newton_steps(log)

@@ -228,13 +228,16 @@ def test_drop_on_tool_half_thickness(tmp_path, foam_env):
     assert np.all(mon["contactFraction"][mon["time"] > 0.05] == 1)
 
 
-def test_squeeze_between_tools(tmp_path, foam_env):
+SQUEEZE_GAP0, SQUEEZE_GAP1 = 2 * H0, 0.9 * H0
+
+
+def squeeze_strip(tmp_path, extra=""):
     """Strip resting h/2 above the lower tool; the upper tool closes from
-    a gap 2h to 0.9h (frictionless): every node ends midway, z = 0.45 h,
-    and the squeeze is reported."""
-    gap0, gap1 = 2 * H0, 0.9 * H0
+    a gap 2h to 0.9h (frictionless) between 0.02 and 0.08 s; extra:
+    more entries of membraneProperties (e.g. the integration)."""
+    gap0, gap1 = SQUEEZE_GAP0, SQUEEZE_GAP1
     upper = box_stl("upper", -2 * B, 2 * B, -0.02, 0.02, gap0, gap0 + 0.01)
-    case = strip_case(
+    return strip_case(
         tmp_path, "squeeze",
         "planeStrainDirection (0 1 0);\n"
         "contactOffset halfThickness;\n"
@@ -246,9 +249,17 @@ def test_squeeze_between_tools(tmp_path, foam_env):
         " searchDistance 0.01;\n"
         "        displacement table ((0 (0 0 0)) (0.02 (0 0 0))"
         " (0.08 (0 0 %g)) (0.1 (0 0 %g))); }\n"
-        "}\n" % (gap1 - gap0, gap1 - gap0),
+        "}\n" % (gap1 - gap0, gap1 - gap0) + extra,
         z=0.5 * H0, end=0.1, write=0.1, monitor=50,
         tools={"lower.stl": LOWER, "upper.stl": upper})
+
+
+def test_squeeze_between_tools(tmp_path, foam_env):
+    """Strip resting h/2 above the lower tool; the upper tool closes from
+    a gap 2h to 0.9h (frictionless): every node ends midway, z = 0.45 h,
+    and the squeeze is reported."""
+    gap1 = SQUEEZE_GAP1
+    case = squeeze_strip(tmp_path)
     log = mesh_and_run(foam_env, case)
     assert "squeezed between two tools closer than their thickness" in log
     pts, _ = sheet_points(case, "0.1")
