@@ -22,10 +22,9 @@ import numpy as np
 import pytest
 
 from test_implicitMembrane import newton_steps, plate_implicit
-from test_membrane_hatFeatures import (H0, LOWER, B, N, SQUEEZE_GAP1,
-                                       box_stl, read_area_scalar,
-                                       sheet_points, squeeze_strip,
-                                       strip_case)
+from test_membrane_hatFeatures import (H0, LOWER, N, SQUEEZE_GAP1,
+                                       read_area_scalar, sheet_points,
+                                       squeeze_strip, strip_case)
 from test_membrane_inflation import mesh_and_run, read_monitor
 
 IMPLICIT = ("integration implicit;\n"
