@@ -21,8 +21,10 @@ License
 #include "symmetryPlaneFvPatch.H"
 #include "symmetryFvPatch.H"
 #include "wedgeFvPatch.H"
+#include "snGradScheme.H"
 #include "Tuple2.H"
 
+#include <functional>
 #include <vector>
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
@@ -78,8 +80,25 @@ Foam::coupledUpSolver::coupledUpSolver
 :
     mesh_(mesh),
     cmpts_(),
+    nonOrth_
+    (
+        dict.getOrDefault<word>("nonOrthogonalCorrection", "explicit")
+    ),
     impl_(new impl)
 {
+    if
+    (
+        nonOrth_ != "explicit" && nonOrth_ != "flux"
+     && nonOrth_ != "implicit"
+    )
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown nonOrthogonalCorrection " << nonOrth_ << " in "
+            << dict.name() << "; valid: explicit, flux, implicit"
+            << exit(FatalIOError);
+    }
+    Info<< "coupledUpSolver: nonOrthogonalCorrection " << nonOrth_ << endl;
+
     if (Pstream::parRun())
     {
         FatalIOErrorInFunction(dict)
@@ -249,8 +268,104 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
         }
     };
 
-    // c snGrad(p)|Sf| of face f into row
-    const auto addS = [&](label row, const cellFace& f, scalar c)
+    // The non-orthogonal correction k_f . (grad x)_f of a face (Gauss
+    // linear gradient of the linear face values, the patches' value
+    // coefficients), linearised: its Jacobian J on both sides, a J (x -
+    // x0) next to the lagged a corr_f, so that the converged equations are
+    // unchanged and only the lagging goes.  col(Y) the unknown of cell Y,
+    // bIC(patchi, i) the patch face value's coefficient of its cell's
+    // (only where the schemes correct: snGrad(p), the momentum Laplacian
+    // Gauss linear with a correcting snGrad)
+    const bool corrP =
+        nonOrth_ != "explicit"
+     && fv::snGradScheme<scalar>::New
+        (
+            mesh, mesh.snGradScheme("snGrad(" + p.name() + ')')
+        )().corrected();
+    bool corrU = false;
+    if (nonOrth_ == "implicit" && muf.valid())
+    {
+        ITstream& is = mesh.laplacianScheme
+        (
+            "laplacian(" + muf().name() + ',' + U.name() + ')'
+        );
+        const word gauss(is);
+        const word interp(is);
+        corrU =
+            gauss == "Gauss" && interp == "linear"
+         && fv::snGradScheme<vector>::New(mesh, is)().corrected();
+    }
+    const surfaceVectorField& kf = mesh.nonOrthCorrectionVectors();
+    const scalarField& V = mesh.V();
+    PtrList<scalarField> pVIC(mesh.boundary().size());
+    forAll(mesh.boundary(), patchi)
+    {
+        pVIC.set
+        (
+            patchi,
+            new scalarField
+            (
+                p.boundaryField()[patchi].valueInternalCoeffs
+                (
+                    w.boundaryField()[patchi]
+                )
+            )
+        );
+    }
+    const auto addCorrJ = [&]
+    (
+        label row,
+        label facei,
+        scalar a,
+        const std::function<label(label)>& col,
+        const std::function<scalar(label, label)>& bIC
+    )
+    {
+        const FixedList<label, 2> Xs({own[facei], nei[facei]});
+        const FixedList<scalar, 2> wXs({w[facei], 1 - w[facei]});
+        for (label x = 0; x < 2; ++x)
+        {
+            const label X = Xs[x];
+            const vector kX(a*wXs[x]*kf[facei]/V[X]);
+            for (const cellFace& f2 : faces[X])
+            {
+                const auto add = [&](label Y, scalar v)
+                {
+                    if (v != 0)
+                    {
+                        T.emplace_back(row, col(Y), v);
+                        rhs[row] += v*x0[col(Y)];
+                    }
+                };
+                if (f2.patchi < 0)
+                {
+                    const scalar v =
+                        (own[f2.i] == X ? 1 : -1)*(kX & Sf[f2.i]);
+                    add(own[f2.i], v*w[f2.i]);
+                    add(nei[f2.i], v*(1 - w[f2.i]));
+                }
+                else
+                {
+                    add
+                    (
+                        X,
+                        (kX & Sf.boundaryField()[f2.patchi][f2.i])
+                       *bIC(f2.patchi, f2.i)
+                    );
+                }
+            }
+        }
+    };
+    const std::function<label(label)> colP = [&](label Y) { return iP(Y); };
+    const std::function<scalar(label, label)> bICp =
+        [&](label patchi, label i) { return pVIC[patchi][i]; };
+
+    // c snGrad(p)|Sf| of face f into row (implicitCorr: its non-orthogonal
+    // correction linearised)
+    const auto addS = [&]
+    (
+        label row, const cellFace& f, scalar c, bool implicitCorr
+    )
     {
         if (f.patchi < 0)
         {
@@ -258,6 +373,10 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
             emit(row, iP(nei[f.i]), a);
             emit(row, iP(own[f.i]), -a);
             addConst(row, c*corr[f.i]);
+            if (implicitCorr)
+            {
+                addCorrJ(row, f.i, c*magSf[f.i], colP, bICp);
+            }
         }
         else
         {
@@ -279,7 +398,7 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
         const vector vT(v & invT[X]);
         for (const cellFace& f : faces[X])
         {
-            addS(row, f, vT & gOf(f));
+            addS(row, f, vT & gOf(f), corrP && nonOrth_ == "implicit");
         }
     };
 
@@ -289,7 +408,6 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
     const scalarField& upper = UEqn.upper();
     const scalarField& lower = UEqn.hasLower() ? UEqn.lower() : UEqn.upper();
     const vectorField& source = UEqn.source();
-    const scalarField& V = mesh.V();
 
     forAll(cmpts_, k)
     {
@@ -324,6 +442,39 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
         {
             T.emplace_back(iU(own[facei], k), iU(nei[facei], k), upper[facei]);
             T.emplace_back(iU(nei[facei], k), iU(own[facei], k), lower[facei]);
+        }
+
+        // The non-orthogonal correction of -laplacian(muf, U) (its
+        // source in UEqn.H) linearised the same way (nonOrthogonalCorrection
+        // implicit; the value coefficients of the patches per component)
+        if (corrU)
+        {
+            const surfaceScalarField& mu = muf();
+            PtrList<scalarField> uVIC(mesh.boundary().size());
+            forAll(mesh.boundary(), patchi)
+            {
+                uVIC.set
+                (
+                    patchi,
+                    new scalarField
+                    (
+                        U.boundaryField()[patchi].valueInternalCoeffs
+                        (
+                            w.boundaryField()[patchi]
+                        )().component(d)
+                    )
+                );
+            }
+            const std::function<label(label)> colU =
+                [&](label Y) { return iU(Y, k); };
+            const std::function<scalar(label, label)> bICU =
+                [&](label patchi, label i) { return uVIC[patchi][i]; };
+            for (label facei = 0; facei < nInt; ++facei)
+            {
+                const scalar a = mu[facei]*magSf[facei];
+                addCorrJ(iU(own[facei], k), facei, -a, colU, bICU);
+                addCorrJ(iU(nei[facei], k), facei, a, colU, bICU);
+            }
         }
     }
 
@@ -553,7 +704,7 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
             addUdot(row, nei[facei], vN);
             addGp(row, own[facei], vP);
             addGp(row, nei[facei], vN);
-            addS(row, f, -c/Af[facei]);
+            addS(row, f, -c/Af[facei], corrP);
             return;
         }
 
@@ -577,7 +728,7 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
             addUdot(row, P, v);
             addGp(row, P, v);
         }
-        addS(row, f, -c/Af.boundaryField()[patchi][i]);
+        addS(row, f, -c/Af.boundaryField()[patchi][i], false);
     };
 
     for (label facei = 0; facei < nInt; ++facei)
@@ -796,7 +947,25 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
         }
     }
 
-    const volVectorField Gp(formFlow::reconstruct(s/Af));
+    // ... with the correction of the new p where it was linearised (the
+    // reconstructed gradient in implicit, the Rhie-Chow term in flux and
+    // implicit; Gauss linear and corrected: the linearisation is exact)
+    surfaceScalarField sNew(s);
+    if (corrP)
+    {
+        const surfaceScalarField snGradpNew(fvc::snGrad(p));
+        for (label facei = 0; facei < nInt; ++facei)
+        {
+            sNew[facei] = magSf[facei]*snGradpNew[facei];
+        }
+    }
+    const volVectorField Gp
+    (
+        formFlow::reconstruct
+        (
+            ((corrP && nonOrth_ == "implicit") ? sNew : s)/Af
+        )
+    );
 
     for (label facei = 0; facei < nInt; ++facei)
     {
@@ -806,7 +975,7 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
             (
                 w[facei]*(U[P] + Gp[P]) + (1 - w[facei])*(U[N] + Gp[N])
             ) & Sf[facei];
-        phi[facei] -= s[facei]/Af[facei];
+        phi[facei] -= sNew[facei]/Af[facei];
     }
     forAll(mesh.boundary(), patchi)
     {

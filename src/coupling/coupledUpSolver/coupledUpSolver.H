@@ -79,6 +79,12 @@ class coupledUpSolver
         //- The solved velocity components (mesh.solutionD)
         labelList cmpts_;
 
+        //- PIMPLE nonOrthogonalCorrection: of snGrad(p) in the block
+        //  matrix, explicit (lagged), flux (linearised in the Rhie-Chow
+        //  term of the face flux) or implicit (also in the reconstructed
+        //  pressure gradient, and that of the momentum Laplacian)
+        word nonOrth_;
+
         //- The factorisation's state (Eigen, kept out of the header)
         class impl;
         autoPtr<impl> impl_;
