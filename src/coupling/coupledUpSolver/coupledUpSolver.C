@@ -321,6 +321,12 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
         const std::function<scalar(label, label)>& bIC
     )
     {
+        // (an orthogonal face: k is round-off, whose entries would only
+        // add fill-in)
+        if (magSqr(kf[facei]) < 1e-18)
+        {
+            return;
+        }
         const FixedList<label, 2> Xs({own[facei], nei[facei]});
         const FixedList<scalar, 2> wXs({w[facei], 1 - w[facei]});
         for (label x = 0; x < 2; ++x)
