@@ -339,19 +339,22 @@ def test_inflation_with_bending(tmp_path, foam_env):
         assert abs(e) < 0.02, (pk, e)
 
 
-def test_bending_needs_explicit(tmp_path, foam_env):
-    """The implicit schemes have no bending tangent yet: bending with
-    integration quasiStatic stops with a message naming the entries."""
+def test_bending_with_implicit(tmp_path, foam_env):
+    """The implicit schemes have the bending tangent (issue 18,
+    tests/test_sheetBendingImplicit.py): bending with integration
+    implicit, which stopped with "needs integration explicit" before,
+    runs and its step converges."""
     case = rect_case(tmp_path / "implicit", 4, 1, CL, CB, CT, """
 clampedPatches (left);
 gravity (0 0 -1);
 planeStrainDirection (0 1 0);
+wrinkling false;
 bending basicShellTriangle;
-integration quasiStatic;
+integration implicit;
 """, endTime=1e-3)
     for app in ["blockMesh", "makeFaMesh"]:
         run_app(foam_env, [app], case)
     proc = run_app(foam_env, ["membraneFormingFoam"], case, check=False)
-    assert proc.returncode != 0
-    assert "needs integration explicit" in proc.stdout
-    assert "membraneProperties" in proc.stdout
+    assert proc.returncode == 0
+    assert "needs integration explicit" not in proc.stdout
+    assert "NOT CONVERGED" not in proc.stdout

@@ -147,6 +147,7 @@ SourceFiles
 #include "sheetLoads.H"
 #include "toolContact.H"
 #include "scalarMatrices.H"
+#include <functional>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -774,10 +775,23 @@ public:
             //  the rate dependence of the viscous law (dS/dEdot, which
             //  the laws' tangent() does not give), the wrinkling
             //  relaxation, the geometric term and the follower pressure
-            //  are all in it.  Kt(ti, Ke) is called with the 9x9 block
-            //  (rows and columns node-major, x y z)
+            //  are all in it.  Kt(nodes, Ke) is called with the element's
+            //  point labels and its 3N x 3N block (rows and columns
+            //  node-major, x y z): the 9x9 of every triangle, then the
+            //  bending elements' (sheetBending::tangents)
             template<class BlockFunction>
             void triangleTangents(const scalar dvdx, BlockFunction Kt) const;
+
+            //- The bending part of triangleTangents (none without
+            //  bending)
+            void bendingTangents
+            (
+                const scalar dvdx,
+                const std::function
+                <
+                    void(const labelUList&, const scalarSquareMatrix&)
+                >& Kt
+            ) const;
 
             //- Local point labels of the triangles
             const List<FixedList<label, 3>>& triangles() const

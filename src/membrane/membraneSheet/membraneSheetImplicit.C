@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "membraneSheet.H"
+#include "sheetBending.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -73,6 +74,20 @@ Foam::point Foam::membraneSheet::prescribedPosition
         return contact_->stuckPosition(i, t);
     }
     return x_[i];
+}
+
+
+void Foam::membraneSheet::bendingTangents
+(
+    const scalar dvdx,
+    const std::function<void(const labelUList&, const scalarSquareMatrix&)>&
+        Kt
+) const
+{
+    if (bending_->active())
+    {
+        bending_->tangents(x_, v_, dvdx, Kt);
+    }
 }
 
 

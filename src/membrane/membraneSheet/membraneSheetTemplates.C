@@ -31,6 +31,7 @@ void Foam::membraneSheet::triangleTangents
 
     scalarSquareMatrix Ke(9, Zero);
     FixedList<vector, 3> xe, ve, fp, fm;
+    labelList nodes(3);
 
     forAll(triPoints_, ti)
     {
@@ -76,8 +77,15 @@ void Foam::membraneSheet::triangleTangents
             }
         }
 
-        Kt(ti, Ke);
+        forAll(tp, a)
+        {
+            nodes[a] = tp[a];
+        }
+        Kt(nodes, Ke);
     }
+
+    // The bending elements (a triangle and its neighbours' nodes)
+    bendingTangents(dvdx, Kt);
 }
 
 

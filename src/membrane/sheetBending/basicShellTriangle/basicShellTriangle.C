@@ -18,6 +18,7 @@ License
 #include "basicShellTriangle.H"
 #include "edgeHashes.H"
 #include "DynamicList.H"
+#include "Map.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -112,10 +113,10 @@ Foam::scalar Foam::sheetBendings::basicShellTriangle::hingeAngle
 
 Foam::scalar Foam::sheetBendings::basicShellTriangle::thicknessCube
 (
-    const label t
+    const label t,
+    const symmTensor2D& C
 ) const
 {
-    const symmTensor2D& C = triC()[t];
     const scalar detC = max(C.xx()*C.yy() - sqr(C.xy()), VSMALL);
     const scalar h0 = triH0()[t];
     const scalar J = lawPoint(triFace()[t]).J;
@@ -198,27 +199,6 @@ Foam::sheetBendings::basicShellTriangle::basicShellTriangle
             << typeName << "Coeffs in " << dict.name()
             << ": clamped or simplySupported expected"
             << exit(FatalIOError);
-    }
-
-    // The implicit schemes' tangent is the membrane triangles': without
-    // the bending part their Newton iteration has no out-of-plane
-    // stiffness on a flat sheet
-    const entry* integration = dict.findEntry("integration");
-    if
-    (
-        integration
-     && !(
-            integration->isStream()
-         && integration->stream().size() == 1
-         && integration->stream()[0].isWord()
-         && integration->stream()[0].wordToken() == "explicit"
-        )
-    )
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry bending " << typeName << " of " << dict.name()
-            << " needs integration explicit: the implicit schemes do not "
-            << "have the bending tangent yet" << exit(FatalIOError);
     }
 
     const List<FixedList<label, 3>>& tris = triPoints();
@@ -327,12 +307,6 @@ Foam::sheetBendings::basicShellTriangle::basicShellTriangle
     {
         fA_[triFace()[t]] += triWeight()[t]*triA0()[t];
     }
-    fKappa_.setSize(nFaces);
-    fKappaDot_.setSize(nFaces);
-    fC_.setSize(nFaces);
-    fEdot_.setSize(nFaces);
-    fI_.setSize(nFaces);
-    fM_.setSize(nFaces);
     fOwn_.setSize(nFaces, false);
     forAll(hOpp_, h)
     {
@@ -341,10 +315,65 @@ Foam::sheetBendings::basicShellTriangle::basicShellTriangle
             fOwn_[triFace()[hTri_[h]]] = true;
         }
     }
+
+    // The bending element of every face: its triangles, their hinges and
+    // the nodes of both
+    {
+        List<DynamicList<label>> fTris(nFaces);
+        forAll(tris, t)
+        {
+            fTris[triFace()[t]].append(t);
+        }
+        List<DynamicList<label>> fHinges(nFaces);
+        forAll(hTri_, h)
+        {
+            fHinges[triFace()[hTri_[h]]].append(h);
+        }
+        fTris_.setSize(nFaces);
+        fHinges_.setSize(nFaces);
+        fNodes_.setSize(nFaces);
+        hLocal_.setSize(hTri_.size());
+        forAll(fTris, f)
+        {
+            fTris_[f].transfer(fTris[f]);
+            fHinges_[f].transfer(fHinges[f]);
+
+            Map<label> local;
+            DynamicList<label> nodes;
+            auto localLabel = [&](const label p) -> label
+            {
+                if (p < 0) return -1;
+                const auto iter = local.cfind(p);
+                if (iter.found()) return *iter;
+                local.insert(p, nodes.size());
+                nodes.append(p);
+                return nodes.size() - 1;
+            };
+            for (const label t : fTris_[f])
+            {
+                for (const label p : tris[t])
+                {
+                    localLabel(p);
+                }
+            }
+            for (const label h : fHinges_[f])
+            {
+                const FixedList<label, 3>& tp = tris[hTri_[h]];
+                const label i = hEdge_[h];
+                hLocal_[h][0] = localLabel(tp[(i + 1) % 3]);
+                hLocal_[h][1] = localLabel(tp[(i + 2) % 3]);
+                hLocal_[h][2] = localLabel(tp[i]);
+                hLocal_[h][3] = localLabel(hOpp_[h]);
+            }
+            fNodes_[f].transfer(nodes);
+        }
+    }
+
     tKappa_.setSize(nTri);
     tKappaDot_.setSize(nTri);
     tC_.setSize(nTri);
     tEdot_.setSize(nTri);
+    tI_.setSize(nTri, 0);
     tM_.setSize(nTri, Zero);
     fLayerE_.setSize(nFaces, 1);
     fLayerV_.setSize(nFaces, 1);
@@ -360,21 +389,30 @@ Foam::sheetBendings::basicShellTriangle::basicShellTriangle
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::sheetBendings::basicShellTriangle::addForces
+void Foam::sheetBendings::basicShellTriangle::faceForces
 (
+    const label f,
     const pointField& x,
     const vectorField& v,
-    vectorField& fInt,
+    List<vector>& fe,
     scalar& W,
     scalar& P
 ) const
 {
     const List<FixedList<label, 3>>& tris = triPoints();
+    const labelList& ft = fTris_[f];
+    const labelList& fh = fHinges_[f];
 
     // Rotations across the edges and their rates
-    Theta_ = 0;
-    ThetaDot_ = 0;
-    forAll(hTri_, h)
+    for (const label t : ft)
+    {
+        for (label i = 0; i < 3; ++i)
+        {
+            Theta_[3*t + i] = 0;
+            ThetaDot_[3*t + i] = 0;
+        }
+    }
+    for (const label h : fh)
     {
         FixedList<vector, 4>& g = hGrad_[h];
         const scalar theta = hingeAngle(h, x, g);
@@ -396,12 +434,12 @@ void Foam::sheetBendings::basicShellTriangle::addForces
     // Curvature of every triangle; the face's: their area-weighted mean
     // (a quad's four triangles: the mean passes the constant-curvature
     // patch test, twist included, which each triangle alone does not)
-    fKappa_ = Zero;
-    fKappaDot_ = Zero;
-    fC_ = Zero;
-    fEdot_ = Zero;
-    fI_ = 0;
-    forAll(tris, t)
+    symmTensor2D fKappa(Zero);
+    symmTensor2D fKappaDot(Zero);
+    symmTensor2D fC(Zero);
+    symmTensor2D fEdot(Zero);
+    scalar fI = 0;
+    for (const label t : ft)
     {
         symmTensor2D kappa(Zero);
         symmTensor2D kappaDot(Zero);
@@ -420,83 +458,156 @@ void Foam::sheetBendings::basicShellTriangle::addForces
             g1, g2, C, Edot
         );
 
-        const label f = triFace()[t];
         tKappa_[t] = kappa;
         tKappaDot_[t] = kappaDot;
         tC_[t] = C;
         tEdot_[t] = Edot;
+        tI_[t] = thicknessCube(t, C)/12;
         const scalar wA = triWeight()[t]*triA0()[t]/fA_[f];
-        fKappa_[f] += wA*kappa;
-        fKappaDot_[f] += wA*kappaDot;
-        fC_[f] += wA*C;
-        fEdot_[f] += wA*Edot;
-        fI_[f] += wA*thicknessCube(t)/12;
+        fKappa += wA*kappa;
+        fKappaDot += wA*kappaDot;
+        fC += wA*C;
+        fEdot += wA*Edot;
+        fI += wA*tI_[t];
     }
 
-    forAll(fA_, f)
+    if (!fOwn_[f])
     {
-        if (fOwn_[f])
-        {
-            continue;
-        }
         symmTensor2D me, mv;
         moments
         (
-            f, fC_[f], fEdot_[f], fI_[f], Foam::cbrt(12*fI_[f]),
-            fKappa_[f], fKappaDot_[f], me, mv
+            f, fC, fEdot, fI, Foam::cbrt(12*fI), fKappa, fKappaDot, me, mv
         );
-        W += 0.5*fA_[f]*ddot(me, fKappa_[f]);
-        P += fA_[f]*ddot(mv, fKappaDot_[f]);
-        fM_[f] = me + mv;
-    }
-
-    // The triangles of the faces on a clamped edge
-    forAll(tris, t)
-    {
-        const label f = triFace()[t];
-        if (!fOwn_[f])
+        W += 0.5*fA_[f]*ddot(me, fKappa);
+        P += fA_[f]*ddot(mv, fKappaDot);
+        for (const label t : ft)
         {
-            continue;
+            tM_[t] = me + mv;
         }
-        const scalar I = thicknessCube(t)/12;
-        symmTensor2D me, mv;
-        moments
-        (
-            f, tC_[t], tEdot_[t], I, Foam::cbrt(12*I),
-            tKappa_[t], tKappaDot_[t], me, mv
-        );
-        const scalar wA = triWeight()[t]*triA0()[t];
-        W += 0.5*wA*ddot(me, tKappa_[t]);
-        P += wA*ddot(mv, tKappaDot_[t]);
-        tM_[t] = me + mv;
+    }
+    else
+    {
+        // A face on a clamped edge: its triangles' own moments
+        for (const label t : ft)
+        {
+            symmTensor2D me, mv;
+            moments
+            (
+                f, tC_[t], tEdot_[t], tI_[t], Foam::cbrt(12*tI_[t]),
+                tKappa_[t], tKappaDot_[t], me, mv
+            );
+            const scalar wA = triWeight()[t]*triA0()[t];
+            W += 0.5*wA*ddot(me, tKappa_[t]);
+            P += wA*ddot(mv, tKappaDot_[t]);
+            tM_[t] = me + mv;
+        }
     }
 
     // Edge moments: d W/d Theta_i = w A m:(2 A/l_i) G_i G_i
-    forAll(tris, t)
+    for (const label t : ft)
     {
         const scalar wA = triWeight()[t]*triA0()[t];
-        const label f = triFace()[t];
-        const symmTensor2D& m = fOwn_[f] ? tM_[t] : fM_[f];
         for (label i = 0; i < 3; ++i)
         {
-            M_[3*t + i] = wA*ddot(m, B_[3*t + i]);
+            M_[3*t + i] = wA*ddot(tM_[t], B_[3*t + i]);
         }
     }
 
     // Forces M dtheta/dx on the nodes of every hinge
-    forAll(hTri_, h)
+    fe.setSize(fNodes_[f].size());
+    fe = Zero;
+    for (const label h : fh)
     {
         const FixedList<vector, 4>& g = hGrad_[h];
-        const FixedList<label, 3>& tp = tris[hTri_[h]];
-        const label i = hEdge_[h];
-        const scalar Mh = hWeight_[h]*M_[3*hTri_[h] + i];
-        fInt[tp[(i + 1) % 3]] += Mh*g[0];
-        fInt[tp[(i + 2) % 3]] += Mh*g[1];
-        fInt[tp[i]] += Mh*g[2];
-        if (hOpp_[h] >= 0)
+        const FixedList<label, 4>& hl = hLocal_[h];
+        const scalar Mh = hWeight_[h]*M_[3*hTri_[h] + hEdge_[h]];
+        fe[hl[0]] += Mh*g[0];
+        fe[hl[1]] += Mh*g[1];
+        fe[hl[2]] += Mh*g[2];
+        if (hl[3] >= 0)
         {
-            fInt[hOpp_[h]] += Mh*g[3];
+            fe[hl[3]] += Mh*g[3];
         }
+    }
+}
+
+
+void Foam::sheetBendings::basicShellTriangle::addForces
+(
+    const pointField& x,
+    const vectorField& v,
+    vectorField& fInt,
+    scalar& W,
+    scalar& P
+) const
+{
+    List<vector> fe;
+    forAll(fNodes_, f)
+    {
+        faceForces(f, x, v, fe, W, P);
+        const labelList& nodes = fNodes_[f];
+        forAll(nodes, a)
+        {
+            fInt[nodes[a]] += fe[a];
+        }
+    }
+}
+
+
+void Foam::sheetBendings::basicShellTriangle::tangents
+(
+    const pointField& x,
+    const vectorField& v,
+    const scalar dvdx,
+    const tangentFunction& Kt
+) const
+{
+    // Central differences of the element force, as the membrane
+    // triangles': O(eps^2), Newton quadratic down to about eps^2 relative
+    const scalar eps = 1e-6;
+
+    pointField xw(x);
+    vectorField vw(v);
+    List<vector> fp, fm;
+    scalar W = 0, P = 0;
+
+    forAll(fNodes_, f)
+    {
+        const labelList& nodes = fNodes_[f];
+        const label n = nodes.size();
+        scalarSquareMatrix Ke(3*n, Zero);
+        const scalar h = eps*Foam::sqrt(fA_[f]);
+
+        forAll(nodes, b)
+        {
+            const label pb = nodes[b];
+            for (direction j = 0; j < 3; ++j)
+            {
+                const scalar x0 = xw[pb][j];
+                const scalar v0 = vw[pb][j];
+
+                xw[pb][j] = x0 + h;
+                vw[pb][j] = v0 + dvdx*h;
+                faceForces(f, xw, vw, fp, W, P);
+
+                xw[pb][j] = x0 - h;
+                vw[pb][j] = v0 - dvdx*h;
+                faceForces(f, xw, vw, fm, W, P);
+
+                xw[pb][j] = x0;
+                vw[pb][j] = v0;
+
+                for (label a = 0; a < n; ++a)
+                {
+                    for (direction i = 0; i < 3; ++i)
+                    {
+                        Ke(3*a + i, 3*b + j) = (fp[a][i] - fm[a][i])/(2*h);
+                    }
+                }
+            }
+        }
+
+        Kt(nodes, Ke);
     }
 }
 
@@ -560,7 +671,7 @@ Foam::scalar Foam::sheetBendings::basicShellTriangle::deltaT
     const scalar l1 = Foam::sqrt(m + r);
     const scalar l2 = Foam::sqrt(max(m - r, VSMALL));
 
-    const scalar I = thicknessCube(t)/12;
+    const scalar I = thicknessCube(t, C)/12;
     const scalar rhoH = triRho()[t]*triH0()[t];
     const scalar L2 = sqr(L);
 

@@ -76,9 +76,15 @@ Description
     D_e = M h0 h^2/12 (M the law's wave modulus), D_v = 4 eta h0 h^2/12;
     membraneSheet takes 1/(1/dt_m + 1/dt_b) with the membrane's dt_m.
 
-    Explicit integration only (integration explicit or absent; else a
-    FatalIOError): the implicit schemes' element tangent is that of the
-    membrane triangles, without the bending part.
+    Each face is a bending element: its triangles, their hinges and the
+    nodes of those (a quad: its 4 nodes and the 8 across its edges); the
+    forces of the sheet are the sum of the elements'.  The implicit
+    schemes' tangent (tangents(), called by
+    membraneSheet::triangleTangents) takes central differences of each
+    element's forces over its nodes' coordinates with the velocities
+    v(x) of the scheme, as the membrane triangles' tangent does: the
+    derivatives of the moment law, of the thickness, of the hinge angles
+    and of the viscous rate are all in it.
 
     Through-thickness layers (sheetHeat, nLayers > 1): the elastic and
     viscous moments of a face are scaled by sum_k w_k M(T_k, X_k)/M(T, X)
@@ -149,26 +155,30 @@ class basicShellTriangle
             mutable scalarField ThetaDot_;
             mutable scalarField M_;
 
-        // Faces: weighted reference area; work space: the mean
-        // curvature, rate, C, Edot, thickness moment and the moment
+        // Faces: weighted reference area, the bending element of each
+        // (its triangles, their hinges, its nodes: those of the hinges,
+        // and every hinge's nodes as local labels of its face's element)
 
             scalarField fA_;
+            labelListList fTris_;
+            labelListList fHinges_;
+            labelListList fNodes_;
+            List<FixedList<label, 4>> hLocal_;
 
             //- Faces on a clamped edge: their triangles' own curvature
             //  (the face mean is soft there: the mean of the ghosts'
             //  rotations cancels for a mode alternating along the edge)
             boolList fOwn_;
+
+        // Work space of the triangles: curvature, rate, C, Edot,
+        // thickness moment h0 h^2/12 and the moment
+
             mutable List<symmTensor2D> tKappa_;
             mutable List<symmTensor2D> tKappaDot_;
             mutable List<symmTensor2D> tC_;
             mutable List<symmTensor2D> tEdot_;
+            mutable scalarField tI_;
             mutable List<symmTensor2D> tM_;
-            mutable List<symmTensor2D> fKappa_;
-            mutable List<symmTensor2D> fKappaDot_;
-            mutable List<symmTensor2D> fC_;
-            mutable List<symmTensor2D> fEdot_;
-            mutable scalarField fI_;
-            mutable List<symmTensor2D> fM_;
 
         //- Through-thickness layers (sheetHeat): the elastic and the
         //  viscous moment of every face over those at its mean state
@@ -204,8 +214,21 @@ class basicShellTriangle
             symmTensor2D& mv
         ) const;
 
-        //- The thickness moment h0 h^2 of triangle t [m^3]
-        scalar thicknessCube(const label t) const;
+        //- The thickness moment h0 h^2 of triangle t [m^3] at its C
+        scalar thicknessCube(const label t, const symmTensor2D& C) const;
+
+        //- The bending element of face f: the forces fe on the nodes
+        //  fNodes_[f] at positions x and velocities v; adds its strain
+        //  energy to W and its viscous power to P
+        void faceForces
+        (
+            const label f,
+            const pointField& x,
+            const vectorField& v,
+            List<vector>& fe,
+            scalar& W,
+            scalar& P
+        ) const;
 
 
 public:
@@ -242,6 +265,18 @@ public:
             vectorField& fInt,
             scalar& W,
             scalar& P
+        ) const;
+
+        //- Central differences of the element forces of every face over
+        //  its nodes' coordinates (the velocities moved with dvdx), step
+        //  1e-6 of the face's size: the O(eps^2) tangent of the membrane
+        //  triangles (membraneSheet::triangleTangents)
+        virtual void tangents
+        (
+            const pointField& x,
+            const vectorField& v,
+            const scalar dvdx,
+            const tangentFunction& Kt
         ) const;
 
         //- The layers weight the moments: sum_k w_k M(T_k, X_k)/M(T, X),

@@ -41,6 +41,7 @@ SourceFiles
 #include "membraneSheet.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include <functional>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -132,6 +133,13 @@ protected:
 
 public:
 
+    //- The receiver of an element tangent: the element's nodes (point
+    //  labels of the sheet) and its 3N x 3N block (rows and columns
+    //  node-major, x y z), as membraneSheet::triangleTangents gives them
+    typedef std::function<void(const labelUList&, const scalarSquareMatrix&)>
+        tangentFunction;
+
+
     //- Runtime type information
     TypeName("sheetBending");
 
@@ -194,6 +202,19 @@ public:
             scalar& W,
             scalar& P
         ) const = 0;
+
+        //- The tangent of the bending forces at positions x and
+        //  velocities v(x) of the implicit scheme, dv/dx = dvdx [1/s]:
+        //  d f_bending/dx + dvdx d f_bending/dv of every bending element,
+        //  passed to Kt (default: none)
+        virtual void tangents
+        (
+            const pointField& x,
+            const vectorField& v,
+            const scalar dvdx,
+            const tangentFunction& Kt
+        ) const
+        {}
 
         //- The temperature [K] and crystallinity [-] of nLayers layers
         //  through the thickness of every face (face-major; sheetHeat);

@@ -467,14 +467,13 @@ bool Foam::sheetIntegrators::newmark::advance
         sheet.triangleTangents
         (
             dvdx,
-            [&](const label ti, const scalarSquareMatrix& Ke)
+            [&](const labelUList& tp, const scalarSquareMatrix& Ke)
             {
-                const FixedList<label, 3>& tp = sheet.triangles()[ti];
-                for (label a = 0; a < 3; ++a)
+                forAll(tp, a)
                 {
                     const label da = dof0[tp[a]];
                     if (da < 0) continue;
-                    for (label b = 0; b < 3; ++b)
+                    forAll(tp, b)
                     {
                         const label db = dof0[tp[b]];
                         if (db < 0) continue;
