@@ -220,6 +220,7 @@ TUTORIAL_PICTURES = {
     "membraneFormingFoam/acrylicContainer": "plotTutorial energy",
     "materialCurves/PA6GF47": "materialCurves: wrote",
     "processChains/hatSection": "hatSection: wrote",
+    "processChains/boxTray": "scripts/plotPart",
 }
 
 
