@@ -69,11 +69,18 @@ Foam::sheetIntegrators::newmark::newmark
     cutFactor_(0.5),
     minDeltaT_(1e-8),
     maxDeltaT_(0.1),
+    tangentReuse_(1),
     linearSolver_(),
     contact_(),
     deltaT_(1e-3),
     nSteps_(0),
-    nIterations_(0)
+    nIterations_(0),
+    nTangents_(0),
+    tangent_(),
+    tangentDofs_(),
+    tangentDeltaT_(-1),
+    tangentDiagMax_(0),
+    tangentAge_(0)
 {
     Info<< "    " << coeffsName_ << endl;
     if (inertia_)
@@ -99,6 +106,7 @@ Foam::sheetIntegrators::newmark::newmark
     deltaT_ = formFlow::readPositiveCoeff(coeffs_, "deltaT", 1e-3);
     minDeltaT_ = formFlow::readPositiveCoeff(coeffs_, "minDeltaT", 1e-8);
     maxDeltaT_ = formFlow::readPositiveCoeff(coeffs_, "maxDeltaT", 0.1);
+    tangentReuse_ = formFlow::readCount(coeffs_, "tangentReuse", 1, 1);
     linearSolver_ = sparseSolver::New(coeffs_);
 
     contact_ = implicitContact::New(coeffs_);
@@ -431,6 +439,31 @@ bool Foam::sheetIntegrators::newmark::advance
         ++iter;
         ++iterPass;
 
+        // Modified Newton (tangentReuse > 1): the last tangent again while
+        // it is younger than tangentReuse iterations, on the same dofs and
+        // step (to the round-off of the steps to the write times), and its
+        // last correction lowered |R| tenfold; the
+        // convergence test on |R| is the same
+        const label nHist = history.size();
+        const bool reuseTangent =
+            tangentReuse_ > 1 && shift == 0
+         && !(penalty && iter == 1 && contact_->stiffnessFromTangent())
+         && tangentAge_ < tangentReuse_
+         && tangent_.rows() == nDof
+         && mag(tangentDeltaT_ - dt) <= 1e-6*dt
+         && tangentDofs_ == dof0
+         && (iterPass == 1 || history[nHist - 1] < 0.1*history[nHist - 2]);
+
+        spMat K;
+        scalar diagMax = 0;
+        if (reuseTangent)
+        {
+            K = tangent_;
+            diagMax = tangentDiagMax_;
+            ++tangentAge_;
+        }
+        else
+        {
         // The tangent on the dofs
         triplets.clear();
         const scalar mFactor =
@@ -459,7 +492,6 @@ bool Foam::sheetIntegrators::newmark::advance
                  && contact_->reactionCoupling(i, cn[i], cw[i]);
             }
         }
-        scalar diagMax = 0;
         const bool throwing = FatalError.throwExceptions(true);
         bool tangentOk = true;
         try
@@ -587,8 +619,18 @@ bool Foam::sheetIntegrators::newmark::advance
             }
         }
 
-        spMat K(nDof, nDof);
+        K.resize(nDof, nDof);
         K.setFromTriplets(triplets.begin(), triplets.end());
+        ++nTangents_;
+        if (tangentReuse_ > 1)
+        {
+            tangent_ = K;
+            tangentDofs_ = dof0;
+            tangentDeltaT_ = dt;
+            tangentDiagMax_ = diagMax;
+            tangentAge_ = 1;
+        }
+        }
 
         // Solve, with a diagonal shift where the tangent is singular
         // (a flat membrane has no stiffness across its plane) or the
@@ -766,6 +808,10 @@ bool Foam::sheetIntegrators::newmark::advance
     }
     Info<< " (tol " << tolerance_*fScale << ", " << used
         << ") solve " << solveTime << " s";
+    if (tangentReuse_ > 1)
+    {
+        Info<< " tangents " << nTangents_;
+    }
     if (volume)
     {
         Info<< " p = " << p << " V - V(t1) = " << dVol;

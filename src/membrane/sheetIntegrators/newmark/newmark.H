@@ -87,6 +87,14 @@ Description
     sheetIntegration).  Every step logs its Newton iterations, residual norms
     and the time of its linear solves.
 
+    tangentReuse > 1 is a modified Newton: the tangent (an assembly of
+    central differences, 18 law evaluations per triangle, the cost of an
+    iteration with an iterative solve) is kept for up to tangentReuse
+    iterations, also across steps, while the step, the dofs and the tools'
+    active set are unchanged and each of its corrections lowers |R|
+    tenfold; the convergence test is the same.  Penalty contact assembles
+    the first tangent of every step (its stiffness).
+
     Coefficients (sub-dictionary implicitCoeffs, defaults printed):
     \verbatim
         deltaT          1e-3;   // first step [s]
@@ -102,6 +110,8 @@ Description
         beta            0.25;
         gamma           0.5;
         linearSolver    direct; // LDLT | LU | BiCGSTAB | CG
+        tangentReuse    1;      // Newton iterations (and steps of the
+                                // same dt and dofs) per tangent
         contact         kinematic; // penalty | activeSet
         penaltyFactor   1e3;    // penalty
         penetrationTolerance 1e-5; // [m] penalty
@@ -159,6 +169,10 @@ protected:
         scalar minDeltaT_;
         scalar maxDeltaT_;
 
+        //- Newton iterations per tangent (1: Newton-Raphson; more: the
+        //  modified Newton of tangentReuse)
+        label tangentReuse_;
+
         //- The linear solver of the Newton iterations (entry
         //  linearSolver, a sparseSolver)
         autoPtr<sparseSolver> linearSolver_;
@@ -173,6 +187,17 @@ protected:
         //- Number of steps and Newton iterations (summary)
         label nSteps_;
         label nIterations_;
+
+        //- Number of tangents assembled (summary of tangentReuse)
+        label nTangents_;
+
+        //- The last tangent, its dofs, step, largest diagonal and the
+        //  iterations it served (tangentReuse > 1)
+        sparseSolver::matrix tangent_;
+        labelList tangentDofs_;
+        scalar tangentDeltaT_;
+        scalar tangentDiagMax_;
+        label tangentAge_;
 
 
     // Protected Member Functions

@@ -123,6 +123,13 @@ public:
         )
         {}
 
+        //- True if setStiffness needs the first tangent of every step
+        //  (then no tangent of an earlier step is reused)
+        virtual bool stiffnessFromTangent() const
+        {
+            return false;
+        }
+
         //- The contact force on node i at x, v at time t1 [N]; rInt:
         //  the node's residual without contact (the force the tools
         //  must balance)

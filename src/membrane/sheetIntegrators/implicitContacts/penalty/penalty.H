@@ -126,6 +126,11 @@ public:
             const scalarField& diag
         );
 
+        virtual bool stiffnessFromTangent() const
+        {
+            return true;
+        }
+
         virtual const vector& force
         (
             const label i,

@@ -18,7 +18,7 @@ License
 #include "BiCGSTAB.H"
 #include "addToRunTimeSelectionTable.H"
 
-#include <Eigen/IterativeLinearSolvers>
+#include "coefficients.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -36,11 +36,94 @@ namespace sparseSolvers
 
 Foam::sparseSolvers::BiCGSTAB::BiCGSTAB(const dictionary& dict)
 :
-    sparseSolver(dict)
-{}
+    sparseSolver(dict),
+    tolerance_(1e-12),
+    maxIterations_(0),
+    ilut_(true),
+    reuse_(1),
+    ilu_(),
+    diag_(),
+    rows_(-1),
+    nonZeros_(-1),
+    age_(0),
+    firstIterations_(0),
+    nSolves_(0),
+    nFactorisations_(0),
+    nIterationsTotal_(0)
+{
+    const dictionary& coeffs = formFlow::modelCoeffs(dict, typeName);
+    tolerance_ = formFlow::readPositiveCoeff(coeffs, "tolerance", 1e-12);
+    maxIterations_ = formFlow::readCount(coeffs, "maxIterations", 0, 0);
+
+    const word precond
+    (
+        formFlow::readEntry<word>(coeffs, "preconditioner", "ILUT")
+    );
+    if (precond == "ILUT")
+    {
+        ilut_ = true;
+    }
+    else if (precond == "diagonal")
+    {
+        ilut_ = false;
+    }
+    else
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Entry preconditioner of " << coeffs.name() << ": "
+            << precond << " (ILUT or diagonal expected)"
+            << exit(FatalIOError);
+    }
+    if (ilut_)
+    {
+        // Eigen's defaults
+        ilu_.setFillfactor
+        (
+            formFlow::readCount(coeffs, "fillFactor", 10, 1)
+        );
+        ilu_.setDroptol
+        (
+            formFlow::readNonNegativeCoeff(coeffs, "dropTolerance", 1e-12)
+        );
+        reuse_ = formFlow::readCount(coeffs, "reusePreconditioner", 1, 1);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::sparseSolvers::BiCGSTAB::~BiCGSTAB()
+{
+    if (nSolves_)
+    {
+        Info<< "BiCGSTAB: " << nSolves_ << " solves, " << nIterationsTotal_
+            << " iterations, " << nFactorisations_
+            << " preconditioner factorisations" << endl;
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::sparseSolvers::BiCGSTAB::iterate
+(
+    const matrix& K,
+    const column& b,
+    column& x,
+    label& iters
+) const
+{
+    Eigen::Index it = (maxIterations_ > 0 ? maxIterations_ : 2*K.cols());
+    double err = tolerance_;
+    x.setZero(K.cols());
+    const bool ok =
+        ilut_
+      ? Eigen::internal::bicgstab(K, b, x, ilu_, it, err)
+      : Eigen::internal::bicgstab(K, b, x, diag_, it, err);
+    iters = label(it);
+    return ok && err <= tolerance_ && x.allFinite();
+}
+
 
 bool Foam::sparseSolvers::BiCGSTAB::solve
 (
@@ -49,14 +132,55 @@ bool Foam::sparseSolvers::BiCGSTAB::solve
     column& x
 )
 {
-    Eigen::BiCGSTAB<matrix, Eigen::IncompleteLUT<double>> it;
-    it.setTolerance(1e-12);
-    it.compute(K);
-    if (it.info() != Eigen::Success) return false;
-    x = it.solve(b);
-    if (it.info() != Eigen::Success) return false;
+    ++nSolves_;
 
-    return x.allFinite();
+    // The preconditioner of this tangent, unless the last one is reused
+    const bool samePattern =
+        (K.rows() == rows_ && K.nonZeros() == nonZeros_);
+    bool fresh = false;
+    if (!samePattern || age_ >= reuse_)
+    {
+        rows_ = K.rows();
+        nonZeros_ = K.nonZeros();
+        if (ilut_)
+        {
+            ilu_.compute(K);
+            if (ilu_.info() != Eigen::Success)
+            {
+                rows_ = -1;
+                return false;
+            }
+        }
+        else
+        {
+            diag_.compute(K);
+        }
+        ++nFactorisations_;
+        age_ = 0;
+        fresh = true;
+    }
+    ++age_;
+
+    label iters = 0;
+    bool ok = iterate(K, b, x, iters);
+    nIterationsTotal_ += iters;
+
+    if (fresh)
+    {
+        firstIterations_ = iters;
+    }
+    else if (!ok || iters > 2*max(firstIterations_, label(1)))
+    {
+        // The reused preconditioner no longer fits this tangent
+        age_ = reuse_;
+        rows_ = -1;
+        if (!ok)
+        {
+            return solve(K, b, x);
+        }
+    }
+
+    return ok;
 }
 
 

@@ -17,12 +17,30 @@ Class
     Foam::sparseSolvers::BiCGSTAB
 
 Description
-    Eigen's BiCGSTAB with an incomplete-LU (IncompleteLUT) preconditioner,
-    to a relative residual of 1e-12 (far below the Newton tolerance, so
-    that Newton keeps its quadratic rate), for any tangent.
+    Eigen's BiCGSTAB with an incomplete-LU (IncompleteLUT) or a diagonal
+    preconditioner, to a relative residual of 1e-12 by default (far below
+    the Newton tolerance, so that Newton keeps its quadratic rate), for any
+    tangent.
+
+    The incomplete factorisation can be reused for reusePreconditioner
+    solves (the Newton iterations and steps that follow: the tangent
+    changes little between them, and the factorisation costs more than the
+    iterations); it is computed again when the size or the pattern of the
+    tangent changes (a change of the active set of the tools), and when a
+    solve with a reused one fails or takes more than twice the iterations
+    of the solve right after its computation.
 
     \verbatim
         linearSolver    BiCGSTAB;
+        BiCGSTABCoeffs              // optional, defaults printed
+        {
+            tolerance       1e-12;  // relative residual
+            maxIterations   0;      // 0: Eigen's, twice the dofs
+            preconditioner  ILUT;   // | diagonal
+            fillFactor      10;     // ILUT: fill per row / nonzeros per row
+            dropTolerance   1e-12;  // ILUT: relative drop tolerance
+            reusePreconditioner 1;  // ILUT: solves per factorisation
+        }
     \endverbatim
 
 SourceFiles
@@ -34,6 +52,8 @@ SourceFiles
 #define sparseSolvers_BiCGSTAB_H
 
 #include "sparseSolver.H"
+
+#include <Eigen/IterativeLinearSolvers>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -50,6 +70,49 @@ class BiCGSTAB
 :
     public sparseSolver
 {
+    // Private Data
+
+        //- Relative residual of the iteration
+        scalar tolerance_;
+
+        //- Maximum iterations (0: twice the dofs)
+        label maxIterations_;
+
+        //- Incomplete-LU (true) or diagonal preconditioner
+        bool ilut_;
+
+        //- Solves per incomplete factorisation
+        label reuse_;
+
+        //- The incomplete factorisation and its pattern
+        Eigen::IncompleteLUT<double> ilu_;
+        Eigen::DiagonalPreconditioner<double> diag_;
+        Eigen::Index rows_;
+        Eigen::Index nonZeros_;
+
+        //- Solves since the factorisation, iterations of its first solve
+        label age_;
+        label firstIterations_;
+
+        //- Counters (the log at destruction)
+        label nSolves_;
+        label nFactorisations_;
+        label nIterationsTotal_;
+
+
+    // Private Member Functions
+
+        //- One BiCGSTAB iteration from x = 0 with the current
+        //  preconditioner; the iterations in iters
+        bool iterate
+        (
+            const matrix& K,
+            const column& b,
+            column& x,
+            label& iters
+        ) const;
+
+
 public:
 
     //- Runtime type information
@@ -63,12 +126,12 @@ public:
 
 
     //- Destructor
-    virtual ~BiCGSTAB() = default;
+    virtual ~BiCGSTAB();
 
 
     // Member Functions
 
-        //- Solve K x = b; false on failure
+        //- Solve K x = b
         virtual bool solve(const matrix& K, const column& b, column& x);
 };
 
