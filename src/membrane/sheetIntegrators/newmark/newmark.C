@@ -464,171 +464,171 @@ bool Foam::sheetIntegrators::newmark::advance
         }
         else
         {
-        // The tangent on the dofs
-        triplets.clear();
-        const scalar mFactor =
-            inertia_ ? (dadx + c*gamma_/(beta_*dt)) : 0;
-        forAll(x, i)
-        {
-            if (dof0[i] < 0) continue;
-            for (label k = 0; k < nFree[i]; ++k)
-            {
-                triplets.emplace_back
-                (
-                    dof0[i] + k, dof0[i] + k, mFactor*m[i]
-                );
-            }
-        }
-        // The contact forces that depend on the nodes' reactions
-        // (friction on the normal reaction): their rows gain w n^T K
-        boolList coupled(n, false);
-        vectorField cn(n, Zero), cw(n, Zero);
-        if (penalty)
-        {
+            // The tangent on the dofs
+            triplets.clear();
+            const scalar mFactor =
+                inertia_ ? (dadx + c*gamma_/(beta_*dt)) : 0;
             forAll(x, i)
             {
-                coupled[i] =
-                    dof0[i] >= 0
-                 && contact_->reactionCoupling(i, cn[i], cw[i]);
-            }
-        }
-        const bool throwing = FatalError.throwExceptions(true);
-        bool tangentOk = true;
-        try
-        {
-        sheet.triangleTangents
-        (
-            dvdx,
-            [&](const labelUList& tp, const scalarSquareMatrix& Ke)
-            {
-                forAll(tp, a)
-                {
-                    const label da = dof0[tp[a]];
-                    if (da < 0) continue;
-                    forAll(tp, b)
-                    {
-                        const label db = dof0[tp[b]];
-                        if (db < 0) continue;
-                        tensor Kab;
-                        for (direction p = 0; p < 3; ++p)
-                        {
-                            for (direction q = 0; q < 3; ++q)
-                            {
-                                Kab(p, q) = Ke(3*a + p, 3*b + q);
-                            }
-                        }
-                        const FixedList<vector, 3>& ba = nodeBasis[tp[a]];
-                        const FixedList<vector, 3>& bb = nodeBasis[tp[b]];
-                        for (label k = 0; k < nFree[tp[a]]; ++k)
-                        {
-                            const vector Kb = Kab.T() & ba[k];
-                            for (label l = 0; l < nFree[tp[b]]; ++l)
-                            {
-                                const scalar kkl = Kb & bb[l];
-                                // row k of a, column l of b
-                                triplets.emplace_back(da + k, db + l, kkl);
-                                if (a == b && k == l)
-                                {
-                                    diagMax = max(diagMax, mag(kkl));
-                                }
-                            }
-                        }
-                        if (coupled[tp[a]])
-                        {
-                            const vector Kn = Kab.T() & cn[tp[a]];
-                            for (label l = 0; l < nFree[tp[b]]; ++l)
-                            {
-                                const scalar knl = Kn & bb[l];
-                                for (label k = 0; k < nFree[tp[a]]; ++k)
-                                {
-                                    triplets.emplace_back
-                                    (
-                                        da + k, db + l,
-                                        (ba[k] & cw[tp[a]])*knl
-                                    );
-                                }
-                            }
-                        }
-                    }
-                }
-            }
-        );
-        }
-        catch (const Foam::error&)
-        {
-            tangentOk = false;
-        }
-        FatalError.throwExceptions(throwing);
-        if (!tangentOk)
-        {
-            break;
-        }
-        forAll(x, i)
-        {
-            if (dof0[i] >= 0)
-            {
-                diagMax = max(diagMax, mFactor*m[i]);
-            }
-        }
-
-        if (penalty)
-        {
-            // The contact stiffness from the diagonal of the first
-            // tangent, fixed for the step (then the residual with it)
-            if (iter == 1)
-            {
-                scalarField diag(nDof, 0);
-                for (const auto& tr : triplets)
-                {
-                    const label row = tr.row();
-                    if (row == tr.col())
-                    {
-                        diag[row] += tr.value();
-                    }
-                }
-                contact_->setStiffness(dof0, nPerNode, diag);
-                r = residual(x);
-                history[0] = r;
-            }
-
-            // The contact blocks of the nodes
-            forAll(x, i)
-            {
-                tensor Kc;
-                if
-                (
-                    dof0[i] < 0
-                 || !contact_->tangent(i, x[i], v1[i], t1, dvdx, basis, Kc)
-                )
-                {
-                    continue;
-                }
-                const FixedList<vector, 3>& bi = nodeBasis[i];
+                if (dof0[i] < 0) continue;
                 for (label k = 0; k < nFree[i]; ++k)
                 {
-                    const vector Kb = Kc.T() & bi[k];
-                    for (label l = 0; l < nFree[i]; ++l)
+                    triplets.emplace_back
+                    (
+                        dof0[i] + k, dof0[i] + k, mFactor*m[i]
+                    );
+                }
+            }
+            // The contact forces that depend on the nodes' reactions
+            // (friction on the normal reaction): their rows gain w n^T K
+            boolList coupled(n, false);
+            vectorField cn(n, Zero), cw(n, Zero);
+            if (penalty)
+            {
+                forAll(x, i)
+                {
+                    coupled[i] =
+                        dof0[i] >= 0
+                     && contact_->reactionCoupling(i, cn[i], cw[i]);
+                }
+            }
+            const bool throwing = FatalError.throwExceptions(true);
+            bool tangentOk = true;
+            try
+            {
+            sheet.triangleTangents
+            (
+                dvdx,
+                [&](const labelUList& tp, const scalarSquareMatrix& Ke)
+                {
+                    forAll(tp, a)
                     {
-                        triplets.emplace_back
-                        (
-                            dof0[i] + k, dof0[i] + l, Kb & bi[l]
-                        );
+                        const label da = dof0[tp[a]];
+                        if (da < 0) continue;
+                        forAll(tp, b)
+                        {
+                            const label db = dof0[tp[b]];
+                            if (db < 0) continue;
+                            tensor Kab;
+                            for (direction p = 0; p < 3; ++p)
+                            {
+                                for (direction q = 0; q < 3; ++q)
+                                {
+                                    Kab(p, q) = Ke(3*a + p, 3*b + q);
+                                }
+                            }
+                            const FixedList<vector, 3>& ba = nodeBasis[tp[a]];
+                            const FixedList<vector, 3>& bb = nodeBasis[tp[b]];
+                            for (label k = 0; k < nFree[tp[a]]; ++k)
+                            {
+                                const vector Kb = Kab.T() & ba[k];
+                                for (label l = 0; l < nFree[tp[b]]; ++l)
+                                {
+                                    const scalar kkl = Kb & bb[l];
+                                    // row k of a, column l of b
+                                    triplets.emplace_back(da + k, db + l, kkl);
+                                    if (a == b && k == l)
+                                    {
+                                        diagMax = max(diagMax, mag(kkl));
+                                    }
+                                }
+                            }
+                            if (coupled[tp[a]])
+                            {
+                                const vector Kn = Kab.T() & cn[tp[a]];
+                                for (label l = 0; l < nFree[tp[b]]; ++l)
+                                {
+                                    const scalar knl = Kn & bb[l];
+                                    for (label k = 0; k < nFree[tp[a]]; ++k)
+                                    {
+                                        triplets.emplace_back
+                                        (
+                                            da + k, db + l,
+                                            (ba[k] & cw[tp[a]])*knl
+                                        );
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            );
+            }
+            catch (const Foam::error&)
+            {
+                tangentOk = false;
+            }
+            FatalError.throwExceptions(throwing);
+            if (!tangentOk)
+            {
+                break;
+            }
+            forAll(x, i)
+            {
+                if (dof0[i] >= 0)
+                {
+                    diagMax = max(diagMax, mFactor*m[i]);
+                }
+            }
+
+            if (penalty)
+            {
+                // The contact stiffness from the diagonal of the first
+                // tangent, fixed for the step (then the residual with it)
+                if (iter == 1)
+                {
+                    scalarField diag(nDof, 0);
+                    for (const auto& tr : triplets)
+                    {
+                        const label row = tr.row();
+                        if (row == tr.col())
+                        {
+                            diag[row] += tr.value();
+                        }
+                    }
+                    contact_->setStiffness(dof0, nPerNode, diag);
+                    r = residual(x);
+                    history[0] = r;
+                }
+
+                // The contact blocks of the nodes
+                forAll(x, i)
+                {
+                    tensor Kc;
+                    if
+                    (
+                        dof0[i] < 0
+                     || !contact_->tangent(i, x[i], v1[i], t1, dvdx, basis, Kc)
+                    )
+                    {
+                        continue;
+                    }
+                    const FixedList<vector, 3>& bi = nodeBasis[i];
+                    for (label k = 0; k < nFree[i]; ++k)
+                    {
+                        const vector Kb = Kc.T() & bi[k];
+                        for (label l = 0; l < nFree[i]; ++l)
+                        {
+                            triplets.emplace_back
+                            (
+                                dof0[i] + k, dof0[i] + l, Kb & bi[l]
+                            );
+                        }
                     }
                 }
             }
-        }
 
-        K.resize(nDof, nDof);
-        K.setFromTriplets(triplets.begin(), triplets.end());
-        ++nTangents_;
-        if (tangentReuse_ > 1)
-        {
-            tangent_ = K;
-            tangentDofs_ = dof0;
-            tangentDeltaT_ = dt;
-            tangentDiagMax_ = diagMax;
-            tangentAge_ = 1;
-        }
+            K.resize(nDof, nDof);
+            K.setFromTriplets(triplets.begin(), triplets.end());
+            ++nTangents_;
+            if (tangentReuse_ > 1)
+            {
+                tangent_ = K;
+                tangentDofs_ = dof0;
+                tangentDeltaT_ = dt;
+                tangentDiagMax_ = diagMax;
+                tangentAge_ = 1;
+            }
         }
 
         // Solve, with a diagonal shift where the tangent is singular
