@@ -174,20 +174,24 @@
                 // No suction at the vent: not the air floor.  The block
                 // matrix lags the non-orthogonal corrections, which a
                 // strongly non-orthogonal mesh cannot converge
-                scalar nonOrthMax = 0;
-                const vectorField& Sf = mesh.Sf();
-                const volVectorField& C = mesh.C();
-                forAll(mesh.owner(), facei)
-                {
-                    const vector d
+                // checkMesh's measure, processor faces included
+                const scalar nonOrthMax = radToDeg
+                (
+                    Foam::acos
                     (
-                        C[mesh.neighbour()[facei]] - C[mesh.owner()[facei]]
-                    );
-                    const scalar c =
-                        (d & Sf[facei])/max(mag(d)*mag(Sf[facei]), VSMALL);
-                    nonOrthMax = max(nonOrthMax, radToDeg(Foam::acos(min(c, scalar(1)))));
-                }
-                reduce(nonOrthMax, maxOp<scalar>());
+                        min
+                        (
+                            gMin
+                            (
+                                polyMeshTools::faceOrthogonality
+                                (
+                                    mesh, mesh.faceAreas(), mesh.cellCentres()
+                                )()
+                            ),
+                            scalar(1)
+                        )
+                    )
+                );
                 FatalError
                     << "the air was not sucked below the vent pressure"
                     << " (lowest air pressure " << pAirMin << " Pa, vent "

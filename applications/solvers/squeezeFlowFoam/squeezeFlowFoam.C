@@ -66,6 +66,7 @@ Description
 #include "pressureIncrementMatrix.H"
 #include "coupledUpSolver.H"
 #include "IFstream.H"
+#include "polyMeshTools.H"
 #include "progressEstimator.H"
 #include "muteInfo.H"
 #include "inputChecks.H"
