@@ -69,10 +69,11 @@ Foam::sparseSolvers::BiCGSTAB::BiCGSTAB(const dictionary& dict)
     }
     else
     {
-        FatalIOErrorInFunction(coeffs)
-            << "Entry preconditioner of " << coeffs.name() << ": "
-            << precond << " (ILUT or diagonal expected)"
-            << exit(FatalIOError);
+        formFlow::badCoeff
+        (
+            coeffs, "preconditioner",
+            "must be ILUT or diagonal, found " + precond
+        );
     }
     if (ilut_)
     {
