@@ -18,7 +18,7 @@ from foamlib import FoamFile
 
 from conftest import run_app, write_foam_dict
 
-from formflow.foamcase import read_internal  # noqa: E402
+from formflow.foamcase import read_boundary, read_internal  # noqa: E402
 from test_mapFormingToFlow import (  # noqa: E402
     ARC_CARD, ARC_HI, ARC_LO, ARC_N, arc_sheet, box_case, flat_sheet,
     mapped_volume)
@@ -77,6 +77,42 @@ def assert_same_fields(serial, parallel, ncells, names):
             assert np.max(np.abs(a - b)) <= 1e-13*max(1.0, np.max(np.abs(a))),\
                 (name, rank)
     assert np.all(covered == 1)
+
+
+def processor_faces(parallel, rank, other):
+    """The cells of processorRANK next to its faces shared with OTHER, in
+    the patch's face order (the two sides list the shared faces alike)."""
+    mesh = parallel / ("processor%d" % rank) / "constant" / "polyMesh"
+    patch = FoamFile(mesh / "boundary")[None]
+    name = "procBoundary%dto%d" % (rank, other)
+    entry = dict(next(p for p in patch if p[0] == name)[1])
+    owner = np.asarray(FoamFile(mesh / "owner")[None], dtype=int)
+    start, n = int(entry["startFace"]), int(entry["nFaces"])
+    return name, owner[start:start + n]
+
+
+def test_parallel_processor_patches_hold_the_neighbours(tmp_path, foam_env):
+    """Each rank's processor patch values are the other rank's cells next
+    to the shared faces (squeezeFlowFoam checks every patch value at its
+    start: zeros there stopped the fine hat flow, an orientation tensor A
+    of trace 0)."""
+    arc_sheet(tmp_path / "forming" / "1" / "sheet.vtk")
+    _, parallel, _, _ = map_serial_and_parallel(
+        tmp_path, foam_env, ARC_LO, ARC_HI, ARC_N, tmp_path / "forming",
+        empty_y=True, card=ARC_CARD)
+    for name in FIELDS:
+        for rank, other in ((0, 1), (1, 0)):
+            patch, _ = processor_faces(parallel, rank, other)
+            _, cells = processor_faces(parallel, other, rank)
+            own = read_boundary(parallel / ("processor%d" % rank), 0,
+                                name)[patch]["value"]
+            nbr = read_internal(parallel / ("processor%d" % other) / "0"
+                                / name, None)[cells]
+            own = np.asarray(own, dtype=float).reshape(nbr.shape)
+            assert len(cells) > 0
+            # The same numbers written twice: equal to the written digits
+            assert np.max(np.abs(own - nbr)) <= \
+                1e-13*max(1.0, np.max(np.abs(nbr))), (name, rank)
 
 
 def test_parallel_map_equals_serial(tmp_path, foam_env):

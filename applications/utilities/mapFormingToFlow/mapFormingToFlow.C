@@ -115,6 +115,35 @@ static scalar coverage(const scalar zeta, const scalar h, const scalar w)
 }
 
 
+//- The coupled patches' values from the new internal field: a processor
+//  patch's value is its neighbour's cell, written for the flow solver's
+//  start-up checks; the other patches keep what the case holds
+template<class Type>
+static void evaluateCoupled(GeometricField<Type, fvPatchField, volMesh>& fld)
+{
+    auto& bf = fld.boundaryFieldRef();
+    const label nReq = Pstream::nRequests();
+    forAll(bf, patchi)
+    {
+        if (bf[patchi].coupled())
+        {
+            bf[patchi].initEvaluate(Pstream::commsTypes::nonBlocking);
+        }
+    }
+    if (Pstream::parRun())
+    {
+        Pstream::waitRequests(nReq);
+    }
+    forAll(bf, patchi)
+    {
+        if (bf[patchi].coupled())
+        {
+            bf[patchi].evaluate(Pstream::commsTypes::nonBlocking);
+        }
+    }
+}
+
+
 //- A mapped field ready to write: the existing field file read (keeping
 //  its boundary conditions) with its internal field replaced, or a new one
 //  with zeroGradient patches.  Nothing is written here, so that a bad
@@ -144,6 +173,7 @@ static autoPtr<GeometricField<Type, fvPatchField, volMesh>> mappedField
     {
         autoPtr<fieldType> fld(new fieldType(io, mesh));
         fld->primitiveFieldRef() = values;
+        evaluateCoupled(fld());
         Info<< "    " << name << ": internal field replaced in "
             << fld->objectPath() << endl;
         return fld;
@@ -169,6 +199,7 @@ static autoPtr<GeometricField<Type, fvPatchField, volMesh>> mappedField
             )
         );
         fld->primitiveFieldRef() = values;
+        evaluateCoupled(fld());
         Info<< "    " << name << ": new file (zeroGradient patches) "
             << fld->objectPath() << endl;
         return fld;
