@@ -18,6 +18,7 @@ steps of each stage (about 2 min).
 """
 
 import json
+import os
 import pathlib
 import re
 import shutil
@@ -367,8 +368,20 @@ def test_fine_smoke(tmp_path, foam_env):
     assert r["nY"] == 95 and r["nAcross"] == 6
     assert r["depth_m"] == pytest.approx(0.95, rel=1e-9)
     for name in ("X_end.png", "alpha_end.png", "T_throughThickness.png",
-                 "pressForce.png"):
+                 "pressForce.png", "formedBlank.png", "fillPattern.png",
+                 "fibreOrientation_end.png"):
         assert (fine / "results" / name).stat().st_size > 0
+    # The fronts at every written time (8 and 8.002), the fill growing as
+    # the press closes; the fibres' largest eigenvalue an eigenvalue of an
+    # orientation tensor (1/3 <= lambda <= 1)
+    assert [f["time"] for f in r["fronts"]] == ["8", "8.002"]
+    assert r["fronts"][1]["fill"] >= r["fronts"][0]["fill"] - 1e-9
+    lo, mean, hi = r["lambdaMaxEnd"]
+    assert 1/3 - 1e-9 <= lo <= mean <= hi <= 1 + 1e-9
+    # 2 ranks (Allrun -fine's default: all cores) and the .vtu for ParaView
+    assert "Running squeezeFlowFoam (2 processes)" in \
+        (top / "log.Allrun").read_text() or os.cpu_count() == 1
+    assert len(list((fine / "flow" / "VTK").glob("*/internal.vtu"))) == 2
     # Measured: 3.3 s forming and 63 s flow CPU (startup included), 258 s
     # wall with the 2 cores shared by other jobs
     cpu = sum(float(re.findall(r"ExecutionTime = (\S+) s", t)[-1])
