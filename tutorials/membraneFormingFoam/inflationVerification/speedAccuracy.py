@@ -11,6 +11,13 @@
   step: massScaling { deltaT sqrt(k) dt_min; } with dt_min the smallest
   element step of the mesh (found by a probe run, not timed), so that the
   smallest element gets k times its mass and the step grows by sqrt(k).
+- --schemes explicit implicit quasiStatic (issue 14): explicit is the
+  above; implicit the Newmark scheme with implicitCoeffs { deltaT
+  0.01 f; maxDeltaT 0.02 f; } (f the dtFactor, the steps of
+  tests/test_implicitMembrane.py at f = 1); quasiStatic the same implicit
+  start to 0.2 s (the flat disc has no stiffness across its plane), then
+  quasiStaticCoeffs { deltaT 0.01 f; maxDeltaT 0.05 f; }.  Under both a
+  monitor line every step (their steps are few).
 - error: relative pole-height error at the end of the pressure ramp
   (t = 1 s, p = 7 kPa) against the independent axisymmetric shooting
   reference of python/formflow/membraneReference.py (the one the tests use).
@@ -91,6 +98,31 @@ class Study:
                     d.is_dir() and re.fullmatch(r"[0-9.eE+-]+", d.name)
                     and d.name != "0"):
                 shutil.rmtree(d)
+
+    schemes = ("explicit", "implicit", "quasiStatic")
+
+    def setIntegration(self, runDir, scheme, dtFactor):
+        """The entry integration of membraneProperties for scheme; the
+        steps of the implicit schemes scaled by dtFactor."""
+        if scheme == "explicit":
+            return
+        runDir = pathlib.Path(runDir)
+        f = dtFactor
+        text = ("\nintegration implicit;\n"
+                "implicitCoeffs { deltaT %g; maxDeltaT %g; }\n"
+                % (0.01 * f, 0.02 * f))
+        if scheme == "quasiStatic":
+            text = ("\nintegration ((0 implicit) (0.2 quasiStatic));\n"
+                    "implicitCoeffs { deltaT %g; maxDeltaT %g; }\n"
+                    "quasiStaticCoeffs { deltaT %g; maxDeltaT %g; }\n"
+                    % (0.005 * f, 0.01 * f, 0.01 * f, 0.05 * f))
+        with open(runDir / "constant" / "membraneProperties", "a") as fh:
+            fh.write(text)
+        control = runDir / "system" / "controlDict"
+        cd = control.read_text()
+        assert "writeInterval   10;" in cd
+        control.write_text(cd.replace("writeInterval   10;",
+                                      "writeInterval   1;"))
 
     def run(self, runDir, timing):
         timing.run(["membraneFormingFoam"], runDir)
