@@ -2,7 +2,8 @@
 inflation study under implicit on its coarsest level (256 faces), one
 run: the table and CSV name the scheme, the pole height at the end of the
 ramp is within the 2 % band of test_implicitMembrane against the shooting
-reference, and the recommendation names the scheme.  The hat forming
+reference, and the recommendation names the scheme (slow tier: 18 s,
+the script's imports and three applications).  The hat forming
 study needs its explicit reference run (--reference, about 6 CPU
 minutes): without it the script stops with the message naming the
 options."""
@@ -10,6 +11,8 @@ options."""
 import csv
 import subprocess
 import sys
+
+import pytest
 
 from conftest import REPO
 
@@ -21,6 +24,7 @@ def run(env, *args):
                           text=True, capture_output=True, timeout=600)
 
 
+@pytest.mark.slow
 def test_inflation_implicit_row(tmp_path, foam_env):
     proc = run(foam_env, "membraneFormingFoam/inflationVerification",
                "--levels", "1", "--dt-factors", "1", "--schemes",

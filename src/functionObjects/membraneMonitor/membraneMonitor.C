@@ -60,6 +60,7 @@ void Foam::functionObjects::membraneMonitor::sample
     values[9] = sheet.dissipatedEnergy();
     values[10] = sheet.contactWork();
     values[11] = sheet.maxDisplacement();
+    values[12] = sheet.schemeDissipation();
 }
 
 
@@ -80,12 +81,14 @@ Foam::functionObjects::membraneMonitor::membraneMonitor
         {
             "deltaT", "minH", "maxH", "contactFraction", "kineticEnergy",
             "externalWork", "internalEnergy", "enclosedVolume", "pressure",
-            "dissipatedEnergy", "contactWork", "maxDisplacement"
+            "dissipatedEnergy", "contactWork", "maxDisplacement",
+            "schemeDissipation"
         },
         "time [s], deltaT [s], min h [m], max h [m], contact fraction [-],"
         " kinetic energy [J], external work [J], internal energy [J],"
         " enclosed volume [m3] (0 unclamped), pressure [Pa],"
-        " dissipated energy [J], contact work [J], max displacement [m]"
+        " dissipated energy [J], contact work [J], max displacement [m],"
+        " scheme dissipation [J] (implicit)"
     )
 {
     // The state the run starts from, as the first line

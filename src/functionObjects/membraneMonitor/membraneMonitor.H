@@ -23,7 +23,9 @@ Description
     The monitor of membraneFormingFoam, membrane.dat: columns deltaT, minH,
     maxH, contactFraction, kineticEnergy, externalWork, internalEnergy,
     enclosedVolume (0 for an unclamped sheet), pressure, dissipatedEnergy,
-    contactWork, maxDisplacement, all from the registered membraneSheet.
+    contactWork, maxDisplacement, schemeDissipation (the implicit scheme's
+    own, membraneSheet::schemeDissipation), all from the registered
+    membraneSheet.
     The energies and works are integrated by the sheet in its step (they
     need the nodal forces of the half steps) and restarted with its state;
     the functionObject only reads them.  A line for the start time (deltaT

@@ -645,6 +645,7 @@ Foam::membraneSheet::membraneSheet
     kineticEnergy_(0),
     dissipatedEnergy_(0),
     dissipationPending_(0),
+    schemeDissipation_(0),
     viscousPower_(0),
     enclosedVolume_(0),
     referenceVolume_(0),

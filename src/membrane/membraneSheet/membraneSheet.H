@@ -311,6 +311,13 @@ class membraneSheet
             //- Damping dissipation of the last half of the step [J]
             scalar dissipationPending_;
 
+            //- Dissipation of the implicit scheme itself [J]: the work of
+            //  the inertia forces less the change of the kinetic energy
+            //  (sheetIntegrators::newmark; nonzero where the scheme's
+            //  kinematics are not Newmark's, e.g. a plastic landing on a
+            //  tool); 0 under the explicit scheme
+            scalar schemeDissipation_;
+
             //- Viscous stress power [W]
             scalar viscousPower_;
 
@@ -533,6 +540,18 @@ public:
             scalar dissipatedEnergy() const
             {
                 return dissipatedEnergy_ + dissipationPending_;
+            }
+
+            //- Dissipation of the implicit scheme [J]
+            scalar schemeDissipation() const
+            {
+                return schemeDissipation_;
+            }
+
+            //- Add to the dissipation of the implicit scheme [J]
+            void addSchemeDissipation(const scalar D)
+            {
+                schemeDissipation_ += D;
             }
 
             //- Work of the contact forces [J]

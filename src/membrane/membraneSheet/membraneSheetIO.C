@@ -176,6 +176,7 @@ void Foam::membraneSheet::writeState(Ostream& os) const
     os.writeEntry("kineticEnergy", kineticEnergy_);
     os.writeEntry("dissipatedEnergy", dissipatedEnergy_);
     os.writeEntry("dissipationPending", dissipationPending_);
+    os.writeEntry("schemeDissipation", schemeDissipation_);
     os.writeEntry("viscousPower", viscousPower_);
     os.writeEntry("enclosedVolume", enclosedVolume_);
     os.writeEntry("referenceVolume", referenceVolume_);
@@ -231,6 +232,9 @@ void Foam::membraneSheet::readState(const dictionary& state)
     dissipatedEnergy_ = sheetState::get<scalar>(state, "dissipatedEnergy");
     dissipationPending_ =
         sheetState::get<scalar>(state, "dissipationPending");
+    // (a state written before issue 14 has none: 0)
+    schemeDissipation_ =
+        state.getOrDefault<scalar>("schemeDissipation", 0);
     viscousPower_ = sheetState::get<scalar>(state, "viscousPower");
     if (!refined)
     {

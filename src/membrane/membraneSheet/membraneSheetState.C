@@ -60,7 +60,9 @@ Foam::wordList Foam::membraneSheetState::optionalKeys() const
     return wordList
     ({
         // Recomputed from the positions: a refined state lacks them
-        "fInt", "fExt", "nodeArea", "triC", "triS", "triEta"
+        "fInt", "fExt", "nodeArea", "triC", "triS", "triEta",
+        // A state written before issue 14 lacks it (then 0)
+        "schemeDissipation"
     });
 }
 

@@ -80,7 +80,8 @@ Foam::sheetIntegrators::newmark::newmark
     tangentDofs_(),
     tangentDeltaT_(-1),
     tangentDiagMax_(0),
-    tangentAge_(0)
+    tangentAge_(0),
+    aLastTime_(-GREAT)
 {
     Info<< "    " << coeffsName_ << endl;
     if (inertia_)
@@ -826,6 +827,43 @@ bool Foam::sheetIntegrators::newmark::advance
         }
         sheet.setTrialState(x0, v0, t);
         return false;
+    }
+
+    // The scheme's own dissipation: the work of the inertia and damping
+    // forces on the step less the change of kinetic energy and the damping
+    // loss the sheet counts (finishImplicitStep).  Zero for Newmark's
+    // average acceleration (x1 - x0 = dt (v0 + v1)/2); not where the
+    // kinematics are constrained (a node landing on a tool loses its
+    // normal velocity) or with gamma > 1/2.  The acceleration at t: the
+    // last step's, the one the tools' reactions at t balance (a0 after a
+    // restart or a switch of scheme).  Not with the kinematic contact's
+    // tools: they move the nodes after the step (applyTools), outside the
+    // scheme's kinematics
+    const bool toolsAfterStep =
+        sheet.tools().size() && contact_->type() == "kinematic";
+    if (inertia_ && !toolsAfterStep)
+    {
+        const bool last =
+            aLast_.size() == n
+         && mag(aLastTime_ - t) <= SMALL*max(scalar(1), mag(t));
+        const vectorField& aStart = (last ? aLast_ : a0);
+        scalar D = 0;
+        forAll(x, i)
+        {
+            if (sheet.clamped()[i]) continue;
+            const vector dx = x[i] - x0[i];
+            D +=
+                0.5*m[i]*((aStart[i] + a1[i]) & dx)
+              - 0.5*m[i]*(magSqr(v1[i]) - magSqr(v0[i]));
+            if (!sheet.nodeStuck(i))
+            {
+                const vector vm = 0.5*(v0[i] + v1[i]);
+                D += c*m[i]*((vm & dx) - magSqr(vm)*dt);
+            }
+        }
+        sheet.addSchemeDissipation(D);
+        aLast_ = a1;
+        aLastTime_ = t1;
     }
 
     // The tools on the converged step, the energies and counters

@@ -58,6 +58,15 @@ Description
       node's normal reaction is coupled in the tangent (its rows gain
       w n^T K).
 
+    The scheme's own dissipation (membraneSheet::schemeDissipation, the
+    column schemeDissipation of membrane.dat): on every step the work of
+    the inertia and damping forces, 1/2 m (a0 + a1).(x1 - x0) with the last
+    step's a1 as a0, less the change of kinetic energy and the damping loss
+    the sheet counts.  Zero (to the Newton tolerance) for average
+    acceleration without constraints, positive for gamma > 1/2 and where a
+    node lands on a tool plastically (activeSet); not accumulated with the
+    kinematic contact's tools (they act after the step).
+
     Volume control (entry volume of sheetLoads): the pressure p is an
     unknown of the step, with the constraint V(x1) = V(t1), a bordered
     system solved by block elimination with one factorisation of K:
@@ -198,6 +207,12 @@ protected:
         scalar tangentDeltaT_;
         scalar tangentDiagMax_;
         label tangentAge_;
+
+        //- The acceleration of the last converged step and its time (the
+        //  start of the scheme's dissipation of the next step; not
+        //  restart state: a restart starts from the equation of motion)
+        vectorField aLast_;
+        scalar aLastTime_;
 
 
     // Protected Member Functions
