@@ -42,7 +42,7 @@ HEADERS = {
     "fieldExtrema": "# time minT maxT minX maxX maxEigenvalueA",
     "membrane": "# time deltaT minH maxH contactFraction kineticEnergy "
                 "externalWork internalEnergy enclosedVolume pressure "
-                "dissipatedEnergy contactWork maxDisplacement",
+                "dissipatedEnergy contactWork maxDisplacement schemeDissipation",
 }
 
 
