@@ -18,9 +18,11 @@ Class
 
 Description
     Implicit integration of the membrane sheet (integration implicit):
-    Newmark's average acceleration (beta = 1/4, gamma = 1/2, unconditionally
-    stable and without numerical dissipation for a linear system) on the
-    node positions, solved by Newton-Raphson:
+    Newmark's scheme on the node positions, by default gamma = 0.6, beta =
+    (gamma + 1/2)^2/4 (unconditionally stable, damping the highest
+    frequencies; gamma = 1/2, beta = 1/4 is the average acceleration,
+    without numerical dissipation for a linear system), solved by
+    Newton-Raphson:
 
     \verbatim
         a1 = (x1 - x0 - dt v0)/(beta dt^2) - (1/(2 beta) - 1) a0
@@ -116,8 +118,9 @@ Description
         growIterations  4;
         growFactor      1.5;
         cutFactor       0.5;
-        beta            0.25;
-        gamma           0.5;
+        gamma           0.6;    // 0.5: average acceleration (no
+                                // numerical dissipation)
+        beta            0.3025; // (gamma + 1/2)^2/4
         linearSolver    direct; // LDLT | LU | BiCGSTAB | CG
         tangentReuse    1;      // Newton iterations (and steps of the
                                 // same dt and dofs) per tangent
