@@ -17,7 +17,10 @@ damping loss the sheet counts).
 - penalty frictionless on the same plate closes within the 5 % with it
   (measured 4.77 %; 7.66 % without, the strict xfail of
   test_implicitMembrane.test_contact_plate_implicit_energy, which does not
-  count the term).  Not closed, and so not tested here: penalty Coulomb
+  count the term);
+- the strip dropped 1 mm on a flat tool without damping: the gravity work
+  m g dz all lost in the plastic landing, -W_contact + D_scheme = m g dz.
+  Not closed, and so not tested here: penalty Coulomb
   (measured 7.99 % with the term) and the kinematic contact (its tools
   move the nodes after the step, outside the scheme: no term accumulated,
   57 x W off as before).
@@ -101,3 +104,39 @@ def test_contact_plate_penalty_frictionless_energy(tmp_path, foam_env):
           with_scheme)
     assert mon["schemeDissipation"][-1] > 0
     assert with_scheme < 0.05
+
+
+def test_drop_plastic_landing_closed_form(tmp_path, foam_env):
+    """The unclamped strip of test_drop_on_tool_half_thickness_activeSet
+    without damping, dropped 1 mm onto the flat tool: it falls as a rigid
+    body (Newmark is exact under a constant force, no D_scheme in the
+    fall) and lands plastically on every node, at rest.  Closed form: the
+    gravity work m g dz (m = rho h0 2B W, dz = 1 mm), all of it lost in
+    the landing (U = 0 flat, K = 0 at rest, D = 0 undamped), shared
+    between the trapezoidal work of the tool's reaction (W_contact < 0)
+    and D_scheme: -W_contact + D_scheme = m g dz to 1e-6 (measured
+    4.8e-12 of the work; without D_scheme the balance is 20 % off)."""
+    from test_implicitContact import IMPLICIT
+    from test_membrane_hatFeatures import B, H0, LOWER, RHO, W, strip_case
+    case = strip_case(
+        tmp_path, "drop",
+        "planeStrainDirection (0 1 0);\n"
+        "contactOffset halfThickness;\n"
+        "gravity (0 0 -9.81);\ndamping 0;\n"
+        "tools { lower { file lower.stl; contactLaw Coulomb; mu 0.3;"
+        " searchDistance 0.01; } }\n" + IMPLICIT,
+        z=0.5 * H0 + 0.001, end=0.1, write=0.1, monitor=1,
+        tools={"lower.stl": LOWER})
+    mesh_and_run(foam_env, case)
+    mon = read_monitor(case)
+    mgdz = RHO * H0 * 2 * B * W * 9.81 * 0.001
+    Wext, Wc = mon["externalWork"][-1], mon["contactWork"][-1]
+    Ds = mon["schemeDissipation"][-1]
+    print("drop: W_ext", Wext, "m g dz", mgdz, "W_contact", Wc,
+          "D_scheme", Ds, "balance with", balance_error(mon), "without",
+          balance_error(mon, False))
+    assert Wext == pytest.approx(mgdz, rel=1e-6)
+    assert mon["kineticEnergy"][-1] < 1e-12 * mgdz
+    assert mon["dissipatedEnergy"][-1] == 0
+    assert Ds > 0
+    assert Ds - Wc == pytest.approx(mgdz, rel=1e-6)

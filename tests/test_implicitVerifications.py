@@ -12,7 +12,8 @@ appended to membraneProperties) and their bands, unchanged.
   sigma1 = sigma2 = the closed form and h = h0/lambda^2 within 0.1 %, the
   edge work = U + K + D within 2 %;
 - the viscous Cross-WLF melt in equibiaxial extension at rate 1/s
-  (test_viscous_equibiaxial): sigma = 6 eta e within 0.5 %;
+  (test_viscous_equibiaxial): sigma = 6 eta e within 0.5 % (slow tier,
+  111 steps, about 6 s);
 - the GMT blend crystallising during that extension
   (test_blend_equibiaxial): X against Nakamura within 1e-6, sigma1 =
   X sigma_solid + (1 - X) sigma_melt within 0.5 % (slow tier: 400
@@ -157,6 +158,7 @@ VISCOUS_SCHEMES = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("scheme", sorted(VISCOUS_SCHEMES))
 def test_viscous_equibiaxial_implicit(tmp_path, foam_env, scheme):
     """test_viscous_equibiaxial: the Cross-WLF melt at the rate 1/s,
