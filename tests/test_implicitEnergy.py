@@ -70,7 +70,6 @@ def test_free_inflation_average_acceleration(tmp_path, foam_env):
     assert np.max(np.abs(Ds)) < 1e-6 * W[-1]
 
 
-@pytest.mark.slow
 def test_free_inflation_default_gamma(tmp_path, foam_env):
     """The default gamma 0.6 (beta 0.3025) damps the highest frequencies:
     the scheme dissipates, D_scheme > 0 at the end, a small part of the

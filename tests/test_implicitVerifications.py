@@ -12,12 +12,12 @@ appended to membraneProperties) and their bands, unchanged.
   sigma1 = sigma2 = the closed form and h = h0/lambda^2 within 0.1 %, the
   edge work = U + K + D within 2 %;
 - the viscous Cross-WLF melt in equibiaxial extension at rate 1/s
-  (test_viscous_equibiaxial): sigma = 6 eta e within 0.5 % (slow tier,
-  111 steps, about 6 s);
+  (test_viscous_equibiaxial): sigma = 6 eta e within 0.5 % (111 steps,
+  2.4 s);
 - the GMT blend crystallising during that extension
   (test_blend_equibiaxial): X against Nakamura within 1e-6, sigma1 =
-  X sigma_solid + (1 - X) sigma_melt within 0.5 % (slow tier: 400
-  steps of 0.5 ms, about 9 s);
+  X sigma_solid + (1 - X) sigma_melt within 0.5 % (408 steps of at most
+  0.5 ms, 3.6 s);
 - the through-thickness heat (sheetHeat, 60 layers) of a sheet on a
   cold tool (test_contact_cooling_semi_infinite): the contact side
   against the semi-infinite solid with contact conductance within 2 %
@@ -158,7 +158,6 @@ VISCOUS_SCHEMES = {
 }
 
 
-@pytest.mark.slow
 @pytest.mark.parametrize("scheme", sorted(VISCOUS_SCHEMES))
 def test_viscous_equibiaxial_implicit(tmp_path, foam_env, scheme):
     """test_viscous_equibiaxial: the Cross-WLF melt at the rate 1/s,
@@ -191,7 +190,6 @@ BLEND_SCHEMES = {
 }
 
 
-@pytest.mark.slow
 @pytest.mark.parametrize("scheme", sorted(BLEND_SCHEMES))
 def test_blend_equibiaxial_implicit(tmp_path, foam_env, scheme):
     """test_blend_equibiaxial: the GMT blend crystallising isothermally

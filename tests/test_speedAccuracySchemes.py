@@ -2,8 +2,8 @@
 inflation study under implicit on its coarsest level (256 faces), one
 run: the table and CSV name the scheme, the pole height at the end of the
 ramp is within the 2 % band of test_implicitMembrane against the shooting
-reference, and the recommendation names the scheme (slow tier: 18 s,
-the script's imports and three applications).  The hat forming
+reference, and the recommendation names the scheme (slow tier: 6 s
+unloaded, 18-21 s on the shared machine).  The hat forming
 study needs its explicit reference run (--reference, about 6 CPU
 minutes): without it the script stops with the message naming the
 options."""
