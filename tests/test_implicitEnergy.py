@@ -18,6 +18,7 @@ damping loss the sheet counts).
   (measured 4.77 %; 7.66 % without, the strict xfail of
   test_implicitMembrane.test_contact_plate_implicit_energy, which does not
   count the term);
+- D_scheme is restart state (and an older state without it restarts);
 - the strip dropped 1 mm on a flat tool without damping: the gravity work
   m g dz all lost in the plastic landing, -W_contact + D_scheme = m g dz.
   Not closed, and so not tested here: penalty Coulomb
@@ -139,3 +140,49 @@ def test_drop_plastic_landing_closed_form(tmp_path, foam_env):
     assert mon["dissipatedEnergy"][-1] == 0
     assert Ds > 0
     assert Ds - Wc == pytest.approx(mgdz, rel=1e-6)
+
+
+def test_scheme_dissipation_restart(tmp_path, foam_env):
+    """schemeDissipation is restart state of the sheet: the implicit
+    inflation (default gamma) restarted at the write time 0.2 s ends at
+    0.3 s with the uninterrupted run's D_scheme within 1e-6 of the work
+    (a restart starts the step's acceleration from the equation of motion
+    instead of the last step's, equal to the Newton tolerance); a state
+    without the entry (written before issue 14) restarts from 0."""
+    import shutil
+    from formflow.foamcase import set_entry
+    from test_implicitMembrane import read_monitor_from
+    from conftest import run_app
+    full = implicit_case(tmp_path, "full", "implicit",
+                         "implicitCoeffs { deltaT 0.01; maxDeltaT 0.02; }",
+                         endTime=0.3)
+    mesh_and_run(foam_env, full)
+    mon = read_monitor(full)
+    state = (full / "0.2" / "uniform" / "membraneState").read_text()
+    assert "schemeDissipation" in state
+    results = {}
+    for name in ("restart", "older"):
+        case = tmp_path / name
+        shutil.copytree(full, case, ignore=shutil.ignore_patterns(
+            "postProcessing", "0.3", "log*"))
+        set_entry(case / "system" / "controlDict", "startFrom",
+                  "latestTime")
+        if name == "older":
+            f = case / "0.2" / "uniform" / "membraneState"
+            lines = f.read_text().splitlines(keepends=True)
+            kept = [ln for ln in lines
+                    if not ln.startswith("schemeDissipation")]
+            assert len(kept) == len(lines) - 1
+            f.write_text("".join(kept))
+        run_app(foam_env, ["membraneFormingFoam"], case)
+        results[name] = read_monitor_from(case, "0.2")
+    Ds, W = mon["schemeDissipation"], mon["externalWork"]
+    D02 = np.interp(0.2, mon["time"], Ds)
+    print("D_scheme at 0.3 s: uninterrupted", Ds[-1], "restarted",
+          results["restart"]["schemeDissipation"][-1], "older state",
+          results["older"]["schemeDissipation"][-1], "at 0.2 s", D02)
+    assert results["restart"]["schemeDissipation"][-1] == pytest.approx(
+        Ds[-1], abs=1e-6 * W[-1])
+    assert results["older"]["schemeDissipation"][0] == 0
+    assert results["older"]["schemeDissipation"][-1] == pytest.approx(
+        Ds[-1] - D02, abs=1e-6 * W[-1])
