@@ -18,9 +18,11 @@ Class
 
 Description
     Implicit integration of the membrane sheet (integration implicit):
-    Newmark's average acceleration (beta = 1/4, gamma = 1/2, unconditionally
-    stable and without numerical dissipation for a linear system) on the
-    node positions, solved by Newton-Raphson:
+    Newmark's scheme on the node positions, by default gamma = 0.6, beta =
+    (gamma + 1/2)^2/4 (unconditionally stable, damping the highest
+    frequencies; gamma = 1/2, beta = 1/4 is the average acceleration,
+    without numerical dissipation for a linear system), solved by
+    Newton-Raphson:
 
     \verbatim
         a1 = (x1 - x0 - dt v0)/(beta dt^2) - (1/(2 beta) - 1) a0
@@ -57,6 +59,15 @@ Description
       plastically (its normal velocity the tool's); the friction on the
       node's normal reaction is coupled in the tangent (its rows gain
       w n^T K).
+
+    The scheme's own dissipation (membraneSheet::schemeDissipation, the
+    column schemeDissipation of membrane.dat): on every step the work of
+    the inertia and damping forces, 1/2 m (a0 + a1).(x1 - x0) with the last
+    step's a1 as a0, less the change of kinetic energy and the damping loss
+    the sheet counts.  Zero (to the Newton tolerance) for average
+    acceleration without constraints, positive for gamma > 1/2 and where a
+    node lands on a tool plastically (activeSet); not accumulated with the
+    kinematic contact's tools (they act after the step).
 
     Volume control (entry volume of sheetLoads): the pressure p is an
     unknown of the step, with the constraint V(x1) = V(t1), a bordered
@@ -107,8 +118,9 @@ Description
         growIterations  4;
         growFactor      1.5;
         cutFactor       0.5;
-        beta            0.25;
-        gamma           0.5;
+        gamma           0.6;    // 0.5: average acceleration (no
+                                // numerical dissipation)
+        beta            0.3025; // (gamma + 1/2)^2/4
         linearSolver    direct; // LDLT | LU | BiCGSTAB | CG
         tangentReuse    1;      // Newton iterations (and steps of the
                                 // same dt and dofs) per tangent
@@ -198,6 +210,12 @@ protected:
         scalar tangentDeltaT_;
         scalar tangentDiagMax_;
         label tangentAge_;
+
+        //- The acceleration of the last converged step and its time (the
+        //  start of the scheme's dissipation of the next step; not
+        //  restart state: a restart starts from the equation of motion)
+        vectorField aLast_;
+        scalar aLastTime_;
 
 
     // Protected Member Functions
