@@ -7,12 +7,9 @@
 -------------------------------------------------------------------------------
 \*---------------------------------------------------------------------------*/
 
-if (Pstream::parRun())
-{
-    FatalErrorInFunction
-        << "membraneFormingFoam runs serial only: the nodes of the sheet "
-        << "are not synchronised across processors" << exit(FatalError);
-}
+// In parallel (issue 16) the nodes on the processor boundaries are
+// synchronised by the sheet (sheetNodes); what stays serial stops where it
+// is read (bending, refinement)
 
 Info<< "Reading constant/membraneProperties\n" << endl;
 IOdictionary membraneProperties

@@ -31,6 +31,16 @@ scalar nextRefinementCheck = runTime.value();
 // Did the run stop at a refinement event (it continues after refineSheet)?
 bool refinementEvent = false;
 
+if (refinementPtr.valid() && Pstream::parRun())
+{
+    // refineSheet rewrites the whole sheet's mesh (serial)
+    FatalIOErrorInFunction(membraneProperties)
+        << "Sub-dictionary refinement of "
+        << membraneProperties.objectPath() << ": the sheet refinement "
+        << "(refineSheet) runs serial only; run without -parallel, or "
+        << "with -noRefinement" << exit(FatalIOError);
+}
+
 if (refinementPtr.valid())
 {
     faceLevel = sheetRefinement::readFaceLevels(mesh, aMesh.nFaces());

@@ -249,7 +249,7 @@ int main(int argc, char *argv[])
     monitors.end(refinementEvent);
 
     Info<< nl << nSteps << " steps, "
-        << nSteps*sheet.nElements()
+        << nSteps*returnReduce(sheet.nElements(), sumOp<label>())
           /max(runTime.elapsedCpuTime(), SMALL)
         << " element-steps per CPU second" << nl
         << "ExecutionTime = " << runTime.elapsedCpuTime() << " s"

@@ -18,33 +18,54 @@ Description
 \*---------------------------------------------------------------------------*/
 
 {
-    formingSheet result(sheet.points(), aMesh.patch().localFaces());
+    // In parallel the whole sheet, gathered on the master (the nodes in
+    // their global order, the faces processor after processor), which
+    // writes it: the readers see one file as from a serial run
+    const sheetNodes& nodes = sheet.nodes();
 
-    result.setField("h", h.primitiveField());
-    result.setField("Emolten", Emolten.primitiveField());
+    formingSheet result
+    (
+        pointField(nodes.gather(sheet.points())),
+        sheetNodes::gatherList
+        (
+            nodes.globalFaces(aMesh.patch().localFaces())
+        )
+    );
+
+    result.setField("h", sheetNodes::gatherField(h.primitiveField()));
+    result.setField("Emolten", sheetNodes::gatherField(Emolten.primitiveField()));
 
     if (heat.valid())
     {
-        result.setField("T", heat.heat().meanT()());
-        result.setTlayers
+        result.setField("T", sheetNodes::gatherField(heat.heat().meanT()()));
+        const List<scalarField> profile
         (
             heat.heat().thicknessProfile(heat.heat().nLayers() + 1)
         );
+        List<scalarField> wholeProfile(profile.size());
+        forAll(profile, k)
+        {
+            wholeProfile[k] = sheetNodes::gatherField(profile[k]);
+        }
+        result.setTlayers(wholeProfile);
         if (material.has("crystallisation"))
         {
-            result.setField("theta", heat.heat().meanTheta()());
+            result.setField("theta", sheetNodes::gatherField(heat.heat().meanTheta()()));
         }
     }
 
     if (fibresPtr.valid())
     {
-        result.setField("A", fibresPtr->A().primitiveField());
+        result.setField("A", sheetNodes::gatherField(fibresPtr->A().primitiveField()));
     }
 
-    result.write
-    (
-        formingSheet::casePath(runTime.globalPath(), runTime.timeName())
-    );
+    if (Pstream::master())
+    {
+        result.write
+        (
+            formingSheet::casePath(runTime.globalPath(), runTime.timeName())
+        );
+    }
 }
 
 // ************************************************************************* //

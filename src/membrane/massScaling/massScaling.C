@@ -79,9 +79,15 @@ Foam::tmp<Foam::scalarField> Foam::massScaling::densities
         }
     }
 
+    // The whole sheet's (all processors)
+    reduce(m0, sumOp<scalar>());
+    reduce(added, sumOp<scalar>());
+    reduce(nScaled, sumOp<label>());
+    reduce(dtMin, minOp<scalar>());
     Info<< "Mass scaling to deltaT " << target_ << " s (smallest "
         << "element step " << dtMin << " s): " << nScaled << " of "
-        << L.size() << " triangles scaled, added mass " << added << " kg ("
+        << returnReduce(L.size(), sumOp<label>())
+        << " triangles scaled, added mass " << added << " kg ("
         << 100*added/max(m0, VSMALL) << "% of " << m0 << " kg)" << endl;
 
     return trho;

@@ -21,6 +21,7 @@ License
 #include "keywordCheck.H"
 #include "massScaling.H"
 #include "sheetBending.H"
+#include "syncTools.H"
 #include <cmath>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -147,6 +148,15 @@ void Foam::membraneSheet::findClamped()
         }
     }
 
+    // A node on a processor boundary is clamped if any copy is
+    if (sheetNodes::parallel())
+    {
+        syncTools::syncPointList
+        (
+            mesh_, clampedMeshPoint, orEqOp<bool>(), false
+        );
+    }
+
     clamped_.setSize(meshPoints.size(), false);
     label nClamped = 0;
     forAll(meshPoints, i)
@@ -154,11 +164,15 @@ void Foam::membraneSheet::findClamped()
         if (clampedMeshPoint[meshPoints[i]])
         {
             clamped_[i] = true;
-            ++nClamped;
+            if (nodes_.counted(i))
+            {
+                ++nClamped;
+            }
         }
     }
+    reduce(nClamped, sumOp<label>());
 
-    Info<< "Clamped nodes: " << nClamped << " of " << meshPoints.size()
+    Info<< "Clamped nodes: " << nClamped << " of " << nodes_.nGlobal()
         << endl;
 
     // An unclamped sheet rests on or hangs from the tools (checked in the
@@ -286,7 +300,8 @@ void Foam::membraneSheet::makeTriangles(const scalarField& h0)
         triH0_[t] = h0[facei];
     }
 
-    Info<< "Membrane elements: " << faces.size() << " faces, " << nTri
+    Info<< "Membrane elements: " << returnReduce(faces.size(), sumOp<label>())
+        << " faces, " << returnReduce(nTri, sumOp<label>())
         << " constant-strain triangles" << endl;
 }
 
@@ -327,6 +342,10 @@ void Foam::membraneSheet::makeMasses()
             mPhys_[a] += rho_*V/3;
         }
     }
+
+    // The masses of the nodes on processor boundaries: all the elements
+    nodes_.sum(m_);
+    nodes_.sum(mPhys_);
 }
 
 
@@ -391,6 +410,11 @@ void Foam::membraneSheet::addExternalWork
     // clamped ones
     forAll(x_, i)
     {
+        // A node shared by processors counts once
+        if (!nodes_.counted(i))
+        {
+            continue;
+        }
         const vector dx = x_[i] - xOld[i];
         if (clamped_[i])
         {
@@ -427,6 +451,11 @@ void Foam::membraneSheet::calcForces(const scalar t)
     loads_.update(t);
     nodeArea_ = Zero;
 
+    // A law that rejects a triangle (an implicit trial state, errors
+    // thrown) on one processor: all stop together after the exchange
+    bool rejected = false;
+    try
+    {
     forAll(triPoints_, ti)
     {
         const FixedList<label, 3>& tp = triPoints_[ti];
@@ -472,10 +501,32 @@ void Foam::membraneSheet::calcForces(const scalar t)
 
         V += (w/6)*(x1 & (x2 ^ x3));
     }
+    }
+    catch (const Foam::error&)
+    {
+        if (!sheetNodes::parallel())
+        {
+            throw;
+        }
+        rejected = true;
+    }
 
     if (bending_->active())
     {
         bending_->addForces(x_, v_, fInt_, internalEnergy_, viscousPower_);
+    }
+
+    // The nodes on processor boundaries: the forces of all the elements;
+    // the energy and volume of the whole sheet
+    nodes_.sum(fInt_);
+    nodes_.sum(nodeArea_);
+    reduce(internalEnergy_, sumOp<scalar>());
+    reduce(V, sumOp<scalar>());
+    if (sheetNodes::parallel() && returnReduce(rejected, orOp<bool>()))
+    {
+        FatalErrorInFunction
+            << "The law rejects a triangle of the sheet (see above)"
+            << exit(FatalError);
     }
 
     loads_.externalForces(nodeArea_, mPhys_, fExt_);
@@ -546,6 +597,8 @@ Foam::tmp<Foam::scalarField> Foam::membraneSheet::nodeThickness() const
             wNode[a] += wt;
         }
     }
+    nodes_.sum(hNode);
+    nodes_.sum(wNode);
     hNode /= max(wNode, VSMALL);
     return thNode;
 }
@@ -566,6 +619,7 @@ Foam::tmp<Foam::vectorField> Foam::membraneSheet::nodeNormals() const
             n[a] += A;
         }
     }
+    nodes_.sum(n);
 
     n /= max(mag(n), VSMALL);
     return tn;
@@ -619,6 +673,7 @@ Foam::membraneSheet::membraneSheet
     ),
     mesh_(mesh),
     aMesh_(aMesh),
+    nodes_(mesh, aMesh.patch().meshPoints(), aMesh.patch().meshPointMap()),
     dict_(dict),
     law_(),
     thickness_(),
@@ -713,13 +768,24 @@ Foam::membraneSheet::membraneSheet
     makeTriangles(h0i);
     makeMasses();
     bending_ = sheetBending::New(dict, *this);
+    if (sheetNodes::parallel() && bending_->active())
+    {
+        // The bending elements reach across the neighbouring faces
+        FatalIOErrorInFunction(dict)
+            << "Entry bending of " << dict.name() << ": the bending "
+            << "stiffness runs serial only (its elements span the faces "
+            << "around a node, across the processor boundaries); run "
+            << "membraneFormingFoam without -parallel or with bending none"
+            << exit(FatalIOError);
+    }
 
     // Rigid tools, checked against the initial positions unless restarted
     contact_.reset
     (
         new toolContact
         (
-            aMesh, dict, mesh.time(), x_, triA0_, state != nullptr
+            aMesh, dict, mesh.time(), x_, triA0_, state != nullptr,
+            nodes_.counted()
         )
     );
 
@@ -795,6 +861,7 @@ Foam::scalar Foam::membraneSheet::stableDeltaT() const
         }
         dtMin = min(dtMin, dte);
     }
+    reduce(dtMin, minOp<scalar>());
 
     return alpha_*dtMin;
 }
@@ -809,8 +876,8 @@ void Foam::membraneSheet::evolve(const scalar t, const scalar dt)
     // Volume control: the pressure of this step
     loads_.correctPressure
     (
-        t, dt, dtn, c, enclosedVolume_, clamped_, v_, m_, fInt_, nodeArea_,
-        fExt_
+        t, dt, dtn, c, enclosedVolume_, clamped_, nodes_.counted(), v_, m_,
+        fInt_, nodeArea_, fExt_
     );
 
     const pointField xOld(x_);
@@ -861,7 +928,7 @@ void Foam::membraneSheet::evolve(const scalar t, const scalar dt)
     {
         forAll(x_, i)
         {
-            if (!clamped_[i] && !stuck(i))
+            if (!clamped_[i] && !stuck(i) && nodes_.counted(i))
             {
                 dissipatedEnergy_ +=
                     c*m_[i]*magSqr(0.5*(vHalfOld[i] + v_[i]))*dtn;
@@ -883,6 +950,11 @@ void Foam::membraneSheet::evolve(const scalar t, const scalar dt)
     dissipationPending_ = 0;
     forAll(x_, i)
     {
+        // A node shared by processors counts once
+        if (!nodes_.counted(i))
+        {
+            continue;
+        }
         if (clamped_[i] || stuck(i))
         {
             kineticEnergy_ += 0.5*m_[i]*magSqr(v_[i]);
@@ -1021,7 +1093,7 @@ Foam::scalar Foam::membraneSheet::enclosedVolume() const
 
 Foam::scalar Foam::membraneSheet::maxDisplacement() const
 {
-    return max(mag(x_ - X0_));
+    return gMax(mag(x_ - X0_));
 }
 
 

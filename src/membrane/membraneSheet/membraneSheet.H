@@ -147,6 +147,7 @@ SourceFiles
 #include "sheetLoads.H"
 #include "toolContact.H"
 #include "scalarMatrices.H"
+#include "sheetNodes.H"
 #include <functional>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -172,6 +173,9 @@ class membraneSheet
 
         //- The finite-area mesh of the mid-surface
         const faMesh& aMesh_;
+
+        //- The nodes across the processors (shared copies, counting)
+        sheetNodes nodes_;
 
         //- The membraneProperties dictionary
         const dictionary& dict_;
@@ -295,6 +299,10 @@ class membraneSheet
 
 
         // Integrals
+
+            // The accumulated energies (external work, kinetic energy,
+            // dissipation) are this processor's part (its elements and
+            // counted nodes): the access functions sum the processors
 
             //- External work [J]
             scalar externalWork_;
@@ -469,6 +477,12 @@ public:
 
         // Access
 
+            //- The nodes across the processors
+            const sheetNodes& nodes() const
+            {
+                return nodes_;
+            }
+
             //- Current node positions [m]
             const pointField& points() const
             {
@@ -514,7 +528,7 @@ public:
             //- External work [J]
             scalar externalWork() const
             {
-                return externalWork_;
+                return returnReduce(externalWork_, sumOp<scalar>());
             }
 
             //- Internal energy [J]
@@ -526,13 +540,16 @@ public:
             //- Kinetic energy [J]
             scalar kineticEnergy() const
             {
-                return kineticEnergy_;
+                return returnReduce(kineticEnergy_, sumOp<scalar>());
             }
 
             //- Damping dissipation [J]
             scalar dissipatedEnergy() const
             {
-                return dissipatedEnergy_ + dissipationPending_;
+                return returnReduce
+                (
+                    dissipatedEnergy_ + dissipationPending_, sumOp<scalar>()
+                );
             }
 
             //- Work of the contact forces [J]

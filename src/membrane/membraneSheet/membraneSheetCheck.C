@@ -32,27 +32,46 @@ Foam::string Foam::membraneSheet::checkState
          && std::isfinite(a.z());
     };
 
-    forAll(x_, i)
+    // The nodes and faces of this processor; the first violation of any
+    // processor stops all (the energies below are sums over them)
+    auto localCheck = [&]() -> string
     {
-        if (!finiteVector(x_[i]))
+        forAll(x_, i)
         {
-            return "node " + Foam::name(i) + " has a non-finite position";
+            if (!finiteVector(x_[i]))
+            {
+                return "node " + Foam::name(i) + " has a non-finite position";
+            }
+            if (!finiteVector(v_[i]))
+            {
+                return "node " + Foam::name(i) + " has a non-finite velocity";
+            }
         }
-        if (!finiteVector(v_[i]))
-        {
-            return "node " + Foam::name(i) + " has a non-finite velocity";
-        }
-    }
 
-    const scalarField h(faceThickness());
-    forAll(h, facei)
-    {
-        if (!std::isfinite(h[facei]) || !(h[facei] > 0))
+        const scalarField h(faceThickness());
+        forAll(h, facei)
         {
-            return
-                "face " + Foam::name(facei) + " has the thickness h = "
-              + Foam::name(h[facei]);
+            if (!std::isfinite(h[facei]) || !(h[facei] > 0))
+            {
+                return
+                    "face " + Foam::name(facei) + " has the thickness h = "
+                  + Foam::name(h[facei]);
+            }
         }
+        return string();
+    };
+    const string bad(localCheck());
+    if (returnReduce(!bad.empty(), orOp<bool>()))
+    {
+        if (bad.empty())
+        {
+            return "a node or face of another processor is not sound";
+        }
+        if (sheetNodes::parallel())
+        {
+            return "processor " + Foam::name(Pstream::myProcNo()) + ": " + bad;
+        }
+        return bad;
     }
 
     // The kinetic energy of the half-step velocities: the one the counted
@@ -61,9 +80,13 @@ Foam::string Foam::membraneSheet::checkState
     scalar K = 0;
     forAll(v_, i)
     {
-        K += 0.5*m_[i]*magSqr(v_[i]);
+        if (nodes_.counted(i))
+        {
+            K += 0.5*m_[i]*magSqr(v_[i]);
+        }
     }
-    const scalar W = mag(externalWork_) + mag(contactWork());
+    reduce(K, sumOp<scalar>());
+    const scalar W = mag(externalWork()) + mag(contactWork());
     if
     (
         !std::isfinite(K) || !std::isfinite(W)
@@ -78,13 +101,18 @@ Foam::string Foam::membraneSheet::checkState
     scalar M = 0;
     forAll(m_, i)
     {
-        M += m_[i];
+        if (nodes_.counted(i))
+        {
+            M += m_[i];
+        }
     }
+    reduce(M, sumOp<scalar>());
     scalar A0min = GREAT;
     forAll(triA0_, ti)
     {
         A0min = min(A0min, triA0_[ti]);
     }
+    reduce(A0min, minOp<scalar>());
     const scalar floorK =
         dtOld_ > 0 ? 1e-6*M*A0min/sqr(dtOld_) : VSMALL;
 

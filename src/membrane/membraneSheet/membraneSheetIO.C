@@ -279,8 +279,8 @@ void Foam::membraneSheet::readState(const dictionary& state)
     }
 
     Info<< "Sheet restarted from its state at step " << nSteps_
-        << " (pressure " << loads_.pressure() << " Pa, external work " << externalWork_
-        << " J)" << endl;
+        << " (pressure " << loads_.pressure() << " Pa, external work "
+        << externalWork() << " J)" << endl;
 }
 
 

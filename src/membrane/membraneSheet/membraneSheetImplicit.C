@@ -125,6 +125,7 @@ Foam::tmp<Foam::vectorField> Foam::membraneSheet::volumeGradient() const
         g[tp[1]] += w6*(x3 ^ x1);
         g[tp[2]] += w6*(x1 ^ x2);
     }
+    nodes_.sum(g);
     return tg;
 }
 
@@ -149,7 +150,7 @@ void Foam::membraneSheet::finishImplicitStep
     {
         forAll(x_, i)
         {
-            if (!clamped_[i] && !stuck(i))
+            if (!clamped_[i] && !stuck(i) && nodes_.counted(i))
             {
                 dissipatedEnergy_ +=
                     c*m_[i]*magSqr(0.5*(vOld[i] + v_[i]))*dt;
@@ -187,7 +188,10 @@ void Foam::membraneSheet::finishImplicitStep
     kineticEnergy_ = 0;
     forAll(x_, i)
     {
-        kineticEnergy_ += 0.5*m_[i]*magSqr(v_[i]);
+        if (nodes_.counted(i))
+        {
+            kineticEnergy_ += 0.5*m_[i]*magSqr(v_[i]);
+        }
     }
 
     dtOld_ = dt;

@@ -149,17 +149,28 @@ void Foam::sheetHeatFields::advance
 Foam::string Foam::sheetHeatFields::checkState() const
 {
     const scalarField Tm(heatPtr_->meanT());
+    string bad;
     forAll(Tm, facei)
     {
         if (!std::isfinite(Tm[facei]) || !(Tm[facei] > 0))
         {
-            return
+            bad =
                 "face " + Foam::name(facei)
               + " has the temperature "
               + Foam::name(Tm[facei]) + " K";
+            break;
         }
     }
-    return string();
+
+    // The first violation of any processor stops all
+    if (Pstream::parRun() && returnReduce(!bad.empty(), orOp<bool>()))
+    {
+        return
+            bad.empty()
+          ? string("a face of another processor has a bad temperature")
+          : string("processor " + Foam::name(Pstream::myProcNo()) + ": " + bad);
+    }
+    return bad;
 }
 
 

@@ -164,6 +164,7 @@ void Foam::sheetLoads::correctPressure
     const scalar c,
     const scalar V,
     const boolList& clamped,
+    const boolList& counted,
     const vectorField& v,
     const scalarField& m,
     const vectorField& fInt,
@@ -179,12 +180,13 @@ void Foam::sheetLoads::correctPressure
     // The pressure of this step that brings the enclosed volume to its
     // target at the end of the step, to first order (dV = sum_i A_i . dx_i
     // with A_i the nodal area vectors)
+    // (the sums over the nodes of all processors, each node once)
     const scalar Vtarget = volume_->value(t + dt);
-    scalar num = Vtarget - V;
+    scalar num = Pstream::master() ? Vtarget - V : 0;
     scalar den = 0;
     forAll(v, i)
     {
-        if (clamped[i])
+        if (clamped[i] || !counted[i])
         {
             continue;
         }
@@ -196,6 +198,8 @@ void Foam::sheetLoads::correctPressure
         num -= dt*(nodeArea[i] & vFree);
         den += dt*dtn*magSqr(nodeArea[i])/(m[i]*(1 + 0.5*c*dtn));
     }
+    reduce(num, sumOp<scalar>());
+    reduce(den, sumOp<scalar>());
     const scalar pNew = num/max(den, VSMALL);
     fExt += (pNew - p_)*nodeArea;
     p_ = pNew;

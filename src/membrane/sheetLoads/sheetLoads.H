@@ -140,7 +140,8 @@ public:
 
         //- Volume control: the pressure of the step t -> t + dt
         //  (velocity step dtn, damping c [1/s]) that brings the enclosed
-        //  volume V [m^3] to its target, and fExt corrected to it
+        //  volume V [m^3] to its target, and fExt corrected to it; the
+        //  sums over the counted nodes of all processors (sheetNodes)
         void correctPressure
         (
             const scalar t,
@@ -149,6 +150,7 @@ public:
             const scalar c,
             const scalar V,
             const boolList& clamped,
+            const boolList& counted,
             const vectorField& v,
             const scalarField& m,
             const vectorField& fInt,

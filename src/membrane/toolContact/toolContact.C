@@ -77,14 +77,17 @@ void Foam::toolContact::touch
 
     // Work of the contact force m (vNew - v)/dt_n over the corrected
     // displacement (zero for a normal impulse on a node sliding on a
-    // fixed tool)
-    work_ += (s.m[i]/s.dtn)*((vNew - v) & (s.x[i] - s.xOld[i]));
+    // fixed tool); a node shared by processors counts once
+    if (counted_[i])
+    {
+        work_ += (s.m[i]/s.dtn)*((vNew - v) & (s.x[i] - s.xOld[i]));
+    }
 
     // A node arriving on the tool: the perfectly plastic impact
     // dissipates m |dv|^2/2 (a node already in contact does not: its
     // predicted velocity into the tool is the discrete form of the
     // contact force, whose work is counted above)
-    if (k0 < 0)
+    if (k0 < 0 && counted_[i])
     {
         s.dissipated += 0.5*s.m[i]*magSqr(vNew - v);
     }
@@ -172,7 +175,10 @@ void Foam::toolContact::squeeze
     touch(i, kA, nA, vNew, k0, s);
     nodeTool2_[i] = kB;
     nodeContactNormal2_[i] = nB;
-    ++nSqueezed_;
+    if (counted_[i])
+    {
+        ++nSqueezed_;
+    }
 }
 
 
@@ -185,13 +191,15 @@ Foam::toolContact::toolContact
     const Time& runTime,
     const pointField& x,
     const scalarField& A0,
-    const bool restart
+    const bool restart,
+    const boolList& counted
 )
 :
     aMesh_(aMesh),
     tools_(),
     offset_(contactOffset::New(dict)),
     contactTolerance_(0),
+    counted_(counted),
     work_(0),
     nSqueezed_(0),
     nSqueezedReported_(0),
@@ -241,6 +249,7 @@ Foam::toolContact::toolContact
         Lmin = min(Lmin, Foam::sqrt(A0[ti]));
     }
     contactTolerance_ = 1e-6*Lmin;
+    reduce(contactTolerance_, minOp<scalar>());
 
     if (restart)
     {
@@ -464,7 +473,8 @@ void Foam::toolContact::applyTools
     }
 
     // Report the squeezed nodes: the first, then every new maximum of
-    // the run (at most one line per node)
+    // the run (at most one line per node); all processors' nodes
+    reduce(nSqueezed_, sumOp<label>());
     if (nSqueezed_ > nSqueezedReported_)
     {
         Info<< "Time " << t << " s: " << nSqueezed_ << " node"
@@ -507,7 +517,7 @@ Foam::scalar Foam::toolContact::contactFraction(const scalarField& A) const
     }
 
     const scalarField c(faceContact());
-    return sum(c*A)/max(sum(A), VSMALL);
+    return gSum(c*A)/max(gSum(A), VSMALL);
 }
 
 

@@ -86,7 +86,12 @@ class toolContact
         //- Distance below which a node touches a tool [m]
         scalar contactTolerance_;
 
-        //- Work done on the sheet by the tools' contact [J]
+        //- Is each node the counted copy (sheetNodes: a node on a
+        //  processor boundary counts on one processor only)?
+        const boolList& counted_;
+
+        //- Work done on the sheet by the tools' contact [J] (the counted
+        //  nodes of this processor; work() sums the processors)
         scalar work_;
 
         //- Nodes squeezed between two tools in the last step
@@ -222,7 +227,8 @@ public:
         //  initial node positions x [m], the reference areas of the
         //  sheet's triangles A0 [m^2] (the contact tolerance) and the
         //  restart flag (a restarted sheet is not checked against the
-        //  tools: it may be in contact)
+        //  tools: it may be in contact); counted: the nodes whose work,
+        //  dissipation and squeezes this processor counts (sheetNodes)
         toolContact
         (
             const faMesh& aMesh,
@@ -230,7 +236,8 @@ public:
             const Time& runTime,
             const pointField& x,
             const scalarField& A0,
-            const bool restart
+            const bool restart,
+            const boolList& counted
         );
 
         //- No copy construct
@@ -287,10 +294,10 @@ public:
                     stickPosition_[i] + tools_[nodeTool_[i]].displacement(t);
             }
 
-            //- Work of the contact forces [J]
+            //- Work of the contact forces [J] (all processors)
             scalar work() const
             {
-                return work_;
+                return returnReduce(work_, sumOp<scalar>());
             }
 
             //- Number of nodes squeezed between two tools in the last
@@ -352,7 +359,8 @@ public:
                 const scalar tol
             );
 
-            //- Add the work of a tool's reaction on a stuck node [J]
+            //- Add the work of a tool's reaction on a stuck node [J] (of
+            //  the counted nodes of this processor)
             void addWork(const scalar w)
             {
                 work_ += w;

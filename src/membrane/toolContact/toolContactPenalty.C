@@ -119,11 +119,15 @@ Foam::scalar Foam::toolContact::setPenaltyContact
             {
                 nodeTool2_[i] = k;
                 nodeContactNormal2_[i] = n;
-                ++nSqueezed_;
+                if (counted_[i])
+                {
+                    ++nSqueezed_;
+                }
             }
         }
     }
 
+    reduce(nSqueezed_, sumOp<label>());
     if (nSqueezed_ > nSqueezedReported_)
     {
         Info<< "Time " << t << " s: " << nSqueezed_ << " node"
@@ -132,7 +136,7 @@ Foam::scalar Foam::toolContact::setPenaltyContact
         nSqueezedReported_ = nSqueezed_;
     }
 
-    return maxPenetration;
+    return returnReduce(maxPenetration, maxOp<scalar>());
 }
 
 
