@@ -361,7 +361,10 @@ Foam::rigidTool::rigidTool
     (
         checkedFile
         (
-            runTime.constantPath()/"triSurface"/dict.get<fileName>("file"),
+            // The whole tool on every processor: the undecomposed case's
+            // constant/triSurface
+            runTime.globalPath()/runTime.constant()/"triSurface"
+           /dict.get<fileName>("file"),
             dict
         )
     ),
@@ -386,7 +389,8 @@ Foam::rigidTool::rigidTool
     checkSurface
     (
         dict,
-        runTime.constantPath()/"triSurface"/dict.get<fileName>("file")
+        runTime.globalPath()/runTime.constant()/"triSurface"
+       /dict.get<fileName>("file")
     );
 
     const boundBox bb(surface_.points(), false);

@@ -17,6 +17,7 @@ License
 
 #include "newmark.H"
 #include "membraneSheet.H"
+#include "sheetDofs.H"
 #include "tensor.H"
 #include "coefficients.H"
 #include "cpuTime.H"
@@ -216,6 +217,11 @@ bool Foam::sheetIntegrators::newmark::advance
     labelList nFree(n, 0);
     List<FixedList<vector, 3>> nodeBasis(n, basis);
     label nDof = 0;
+
+    // In parallel: the system of all processors' dofs, solved on the
+    // master (sheetDofs; serial: the local one)
+    const sheetNodes& nodes = sheet.nodes();
+    sheetDofs dofs(nodes);
     auto numberDofs = [&]()
     {
         nDof = 0;
@@ -230,6 +236,7 @@ bool Foam::sheetIntegrators::newmark::advance
             dof0[i] = nDof;
             nDof += nFree[i];
         }
+        dofs.number(dof0, nFree, nDof);
     };
 
     // The acceleration at t from the equation of motion (0 on a tool)
@@ -335,8 +342,9 @@ bool Foam::sheetIntegrators::newmark::advance
             rInt[i] = r;
 
             // The force scale over all the scheme's directions (a node
-            // held on a tool carries its weight in the eliminated one)
-            for (label k = 0; k < nPerNode; ++k)
+            // held on a tool carries its weight in the eliminated one;
+            // a node shared by processors counts once)
+            for (label k = 0; k < nPerNode && nodes.counted(i); ++k)
             {
                 si += sqr(fi[i] & basis[k]);
                 se += sqr(fe[i] & basis[k]);
@@ -353,12 +361,18 @@ bool Foam::sheetIntegrators::newmark::advance
                 R(dof0[i] + k) = r & bi[k];
             }
         }
+        if (sheetNodes::parallel())
+        {
+            reduce(si, sumOp<scalar>());
+            reduce(se, sumOp<scalar>());
+            reduce(sa, sumOp<scalar>());
+        }
         fScale = Foam::sqrt(max(si, max(se, sa)));
         if (volume)
         {
             dVol = sheet.enclosedVolume() - Vtarget;
         }
-        return R.norm();
+        return dofs.norm(R);
     };
 
     // Volume control: the stiffness kV [N/m^3] that weighs the volume
@@ -444,15 +458,20 @@ bool Foam::sheetIntegrators::newmark::advance
         // step (to the round-off of the steps to the write times), and its
         // last correction lowered |R| tenfold; the
         // convergence test on |R| is the same
+        // (the master holds the tangent of a parallel run)
         const label nHist = history.size();
-        const bool reuseTangent =
+        bool reuseTangent =
             tangentReuse_ > 1 && shift == 0
          && !(penalty && iter == 1 && contact_->stiffnessFromTangent())
          && tangentAge_ < tangentReuse_
-         && tangent_.rows() == nDof
+         && (!dofs.solving() || tangent_.rows() == dofs.size())
          && mag(tangentDeltaT_ - dt) <= 1e-6*dt
          && tangentDofs_ == dof0
          && (iterPass == 1 || history[nHist - 1] < 0.1*history[nHist - 2]);
+        if (sheetNodes::parallel())
+        {
+            reduce(reuseTangent, andOp<bool>());
+        }
 
         spMat K;
         scalar diagMax = 0;
@@ -468,9 +487,10 @@ bool Foam::sheetIntegrators::newmark::advance
             triplets.clear();
             const scalar mFactor =
                 inertia_ ? (dadx + c*gamma_/(beta_*dt)) : 0;
+            // (the nodal blocks from the counted copy of a node)
             forAll(x, i)
             {
-                if (dof0[i] < 0) continue;
+                if (dof0[i] < 0 || !nodes.counted(i)) continue;
                 for (label k = 0; k < nFree[i]; ++k)
                 {
                     triplets.emplace_back
@@ -559,6 +579,10 @@ bool Foam::sheetIntegrators::newmark::advance
                 tangentOk = false;
             }
             FatalError.throwExceptions(throwing);
+            if (sheetNodes::parallel())
+            {
+                reduce(tangentOk, andOp<bool>());
+            }
             if (!tangentOk)
             {
                 break;
@@ -569,6 +593,10 @@ bool Foam::sheetIntegrators::newmark::advance
                 {
                     diagMax = max(diagMax, mFactor*m[i]);
                 }
+            }
+            if (sheetNodes::parallel())
+            {
+                reduce(diagMax, maxOp<scalar>());
             }
 
             if (penalty)
@@ -586,6 +614,7 @@ bool Foam::sheetIntegrators::newmark::advance
                             diag[row] += tr.value();
                         }
                     }
+                    dofs.sumDiagonal(diag);
                     contact_->setStiffness(dof0, nPerNode, diag);
                     r = residual(x);
                     history[0] = r;
@@ -597,7 +626,7 @@ bool Foam::sheetIntegrators::newmark::advance
                     tensor Kc;
                     if
                     (
-                        dof0[i] < 0
+                        dof0[i] < 0 || !nodes.counted(i)
                      || !contact_->tangent(i, x[i], v1[i], t1, dvdx, basis, Kc)
                     )
                     {
@@ -618,7 +647,9 @@ bool Foam::sheetIntegrators::newmark::advance
                 }
             }
 
-            K.resize(nDof, nDof);
+            // The system: on the master in parallel
+            dofs.gather(triplets);
+            K.resize(dofs.size(), dofs.size());
             K.setFromTriplets(triplets.begin(), triplets.end());
             ++nTangents_;
             if (tangentReuse_ > 1)
@@ -639,15 +670,16 @@ bool Foam::sheetIntegrators::newmark::advance
         while (true)
         {
             spMat Ks(K);
-            if (shift > 0)
+            if (shift > 0 && dofs.solving())
             {
-                for (label k = 0; k < nDof; ++k)
+                for (label k = 0; k < dofs.size(); ++k)
                 {
                     Ks.coeffRef(k, k) += shift*diagMax;
                 }
             }
             cpuTime timer;
             scalar dp = 0;
+            eVec dus;
             if (volume)
             {
                 // Block elimination of the bordered system
@@ -658,35 +690,55 @@ bool Foam::sheetIntegrators::newmark::advance
                 // the constraint row
                 const vectorField gV(sheet.volumeGradient());
                 const vectorField& fp = sheet.nodeAreas();
-                sparseSolver::columns B(nDof, 2), X(nDof, 2);
-                eVec g(nDof);
+                eVec b0(nDof), b1(nDof), g(nDof);
                 forAll(x, i)
                 {
                     if (dof0[i] < 0) continue;
                     for (label k = 0; k < nFree[i]; ++k)
                     {
-                        B(dof0[i] + k, 0) = -R(dof0[i] + k);
-                        B(dof0[i] + k, 1) = fp[i] & nodeBasis[i][k];
+                        b0(dof0[i] + k) = -R(dof0[i] + k);
+                        b1(dof0[i] + k) = fp[i] & nodeBasis[i][k];
                         g(dof0[i] + k) = gV[i] & nodeBasis[i][k];
                     }
                 }
-                ok = linearSolver_->solveColumns(Ks, B, X);
-                if (ok)
+                const eVec gs(dofs.gather(g));
+                const eVec b0s(dofs.gather(b0));
+                const eVec b1s(dofs.gather(b1));
+                const label ns = b0s.size();
+                sparseSolver::columns B(ns, 2), X(ns, 2);
+                B.col(0) = b0s;
+                B.col(1) = b1s;
+                if (dofs.solving())
                 {
-                    const scalar gb = g.dot(X.col(1));
-                    ok = (mag(gb) > VSMALL);
+                    ok = linearSolver_->solveColumns(Ks, B, X);
                     if (ok)
                     {
-                        dp = -(dVol + g.dot(X.col(0)))/gb;
-                        du = X.col(0) + dp*X.col(1);
-                        kV = B.col(1).norm()/mag(gb);
-                        ok = du.allFinite();
+                        const scalar gb = gs.dot(X.col(1));
+                        ok = (mag(gb) > VSMALL);
+                        if (ok)
+                        {
+                            dp = -(dVol + gs.dot(X.col(0)))/gb;
+                            dus = X.col(0) + dp*X.col(1);
+                            kV = B.col(1).norm()/mag(gb);
+                            ok = dus.allFinite();
+                        }
                     }
                 }
+                sheetDofs::broadcast(dp);
+                sheetDofs::broadcast(kV);
             }
             else
             {
-                ok = linearSolver_->solve(Ks, -R, du);
+                const eVec Rs(dofs.gather(R));
+                if (dofs.solving())
+                {
+                    ok = linearSolver_->solve(Ks, -Rs, dus);
+                }
+            }
+            sheetDofs::broadcast(ok);
+            if (ok)
+            {
+                du = dofs.scatter(dus);
             }
             used = linearSolver_->used();
             solveTime += timer.cpuTimeIncrement();
@@ -694,7 +746,7 @@ bool Foam::sheetIntegrators::newmark::advance
             // A correction below the displacement tolerance: converged
             // (at the round-off floor of the residual the line search
             // cannot lower it any more)
-            if (ok && du.lpNorm<Eigen::Infinity>() < dxTolerance_)
+            if (ok && dofs.maxNorm(du) < dxTolerance_)
             {
                 p += dp;
                 forAll(x, i)
@@ -779,7 +831,8 @@ bool Foam::sheetIntegrators::newmark::advance
         // solve again with the new constraints
         if (converged)
         {
-            const label changed = contact_->update(x, rInt, t1);
+            const label changed =
+                sheetDofs::combineChanges(contact_->update(x, rInt, t1));
             if (changed < 0)
             {
                 converged = false;

@@ -523,18 +523,23 @@ void Foam::implicitContacts::activeSet::finish
 
     // Contact work: the trapezoidal rule of the reactions on the
     // displacements (the reaction of a stuck node: the sheet's)
+    // (a node shared by processors counts once)
     scalar W = 0;
     forAll(x, i)
     {
-        W += 0.5*((fcLast_[i] + fc1_[i]) & (x[i] - x0[i]));
+        if (sheet.nodes().counted(i))
+        {
+            W += 0.5*((fcLast_[i] + fc1_[i]) & (x[i] - x0[i]));
+        }
     }
     fcLast_ = fc1_;
 
     label nHeldNow = 0;
     forAll(toolA_, i)
     {
-        if (toolA_[i] >= 0) ++nHeldNow;
+        if (toolA_[i] >= 0 && sheet.nodes().counted(i)) ++nHeldNow;
     }
+    reduce(nHeldNow, sumOp<label>());
     if (nPasses_ > 1)
     {
         Info<< scheme << ": t = " << t + dt << " " << type() << " "

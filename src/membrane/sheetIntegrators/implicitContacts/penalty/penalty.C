@@ -226,9 +226,10 @@ void Foam::implicitContacts::penalty::finish
     // Contact work: the trapezoidal rule on the displacements, the force
     // at t from the same stiffness
     scalar W = 0;
+    // (a node shared by processors counts once)
     forAll(x, i)
     {
-        if (kappa_[i] <= 0) continue;
+        if (kappa_[i] <= 0 || !sheet.nodes().counted(i)) continue;
         const vector f0 = tools_->penaltyForce
         (
             x0[i], v0[i], t, dt, offsets_[i], kappa_[i], epsV_
