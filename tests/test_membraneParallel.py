@@ -239,8 +239,19 @@ def test_parallel_hat_forming(tmp_path, foam_env):
 
     parallel = prepare(serial, foam_env, pre)
     ls, lp = run_both(foam_env, serial, parallel)
-    newton = r"implicit: t = \S+ dt = \S+ Newton (\d+)"
-    assert re.findall(newton, lp) == re.findall(newton, ls)
+    # The same steps; the Newton iterations of a step may differ by one
+    # where the residual of an iteration lies within round-off of the
+    # tolerance (the master's tangent sums its triplets in another order:
+    # measured 5.338e-11 against 5.347e-11 for the tolerance 6.853e-11 at
+    # t = 0.081 s), which moves the step's result by less than the
+    # Newton tolerance (1e-8 of the force scale)
+    steps = r"implicit: t = (\S+) dt = (\S+) Newton (\d+)"
+    ss, sp = re.findall(steps, ls), re.findall(steps, lp)
+    assert [s[:2] for s in sp] == [s[:2] for s in ss]
+    ns = np.array([int(s[2]) for s in ss])
+    npar = np.array([int(s[2]) for s in sp])
+    assert np.max(np.abs(ns - npar)) <= 1
+    assert np.count_nonzero(ns != npar) <= 0.05 * len(ns)
     assert_same_monitor(serial, parallel)
     for time in ("0.5", "1"):
         assert_same_points(serial, parallel, time)
