@@ -17,7 +17,8 @@ monitor).
   membraneFormingFoam/inflationVerification, to 0.05 s): node positions
   (each rank's moved points through decomposePar's pointProcAddressing),
   pressure, enclosed volume and energies; the sheet exchange file written
-  whole by the master; a restart from a decomposed write time;
+  whole by the master; a restart from a decomposed write time; bending
+  (serial only) stops in parallel with a message;
 - slow tier: the same implicit, and the coarse hat forming
   (hatSection/forming, implicit, activeSet contact, heat, fibres) to 1 s.
 """
@@ -202,6 +203,15 @@ def test_parallel_explicit_inflation(tmp_path, foam_env):
                                 parallel_points(restart, "0.05")):
         assert np.array_equal(a, b)
         assert np.max(np.abs(xa - xb)) <= 1e-12 * np.max(np.abs(xa))
+
+    # What stays serial stops with a message naming the entry: bending
+    with open(restart / "constant" / "membraneProperties", "a") as f:
+        f.write("\nbending basicShellTriangle;\n")
+    fail = run_app(foam_env, MPI + ["membraneFormingFoam", "-parallel"],
+                   restart, check=False)
+    assert fail.returncode != 0
+    assert "Entry bending of" in fail.stdout
+    assert "runs serial only" in fail.stdout
 
 
 @pytest.mark.slow
