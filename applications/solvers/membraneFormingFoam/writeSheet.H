@@ -33,7 +33,10 @@ Description
     );
 
     result.setField("h", sheetNodes::gatherField(h.primitiveField()));
-    result.setField("Emolten", sheetNodes::gatherField(Emolten.primitiveField()));
+    result.setField
+    (
+        "Emolten", sheetNodes::gatherField(Emolten.primitiveField())
+    );
 
     if (heat.valid())
     {
@@ -50,13 +53,19 @@ Description
         result.setTlayers(wholeProfile);
         if (material.has("crystallisation"))
         {
-            result.setField("theta", sheetNodes::gatherField(heat.heat().meanTheta()()));
+            result.setField
+            (
+                "theta", sheetNodes::gatherField(heat.heat().meanTheta()())
+            );
         }
     }
 
     if (fibresPtr.valid())
     {
-        result.setField("A", sheetNodes::gatherField(fibresPtr->A().primitiveField()));
+        result.setField
+        (
+            "A", sheetNodes::gatherField(fibresPtr->A().primitiveField())
+        );
     }
 
     if (Pstream::master())

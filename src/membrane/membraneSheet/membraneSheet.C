@@ -456,51 +456,52 @@ void Foam::membraneSheet::calcForces(const scalar t)
     bool rejected = false;
     try
     {
-    forAll(triPoints_, ti)
-    {
-        const FixedList<label, 3>& tp = triPoints_[ti];
-        const FixedList<vector2D, 3>& G = triGrad_[ti];
-        const point& x1 = x_[tp[0]];
-        const point& x2 = x_[tp[1]];
-        const point& x3 = x_[tp[2]];
-
-        // The law's stress at C and the rate Edot = dC/dt/2
-        vector g1, g2;
-        symmTensor2D C, Edot;
-        triangleStrain
-        (
-            ti, x1, x2, x3, v_[tp[0]], v_[tp[1]], v_[tp[2]], g1, g2, C, Edot
-        );
-        triC_[ti] = C;
-
-        const scalar w = triWeight_[ti];
-        const scalar V0 = w*triA0_[ti]*triH0_[ti];
-
-        membraneLaw::response r;
-        law_->stress(C, Edot, lawPoint(triFace_[ti]), V0, r);
-        const symmTensor2D& S = r.S;
-        triEta_[ti] = r.eta;
-        viscousPower_ += r.power;
-        triS_[ti] = S;
-        triS_[ti] = S;
-
-        const vector P1 = g1*S.xx() + g2*S.xy();
-        const vector P2 = g1*S.xy() + g2*S.yy();
-
-        forAll(tp, a)
+        forAll(triPoints_, ti)
         {
-            fInt_[tp[a]] += V0*(P1*G[a].x() + P2*G[a].y());
+            const FixedList<label, 3>& tp = triPoints_[ti];
+            const FixedList<vector2D, 3>& G = triGrad_[ti];
+            const point& x1 = x_[tp[0]];
+            const point& x2 = x_[tp[1]];
+            const point& x3 = x_[tp[2]];
+
+            // The law's stress at C and the rate Edot = dC/dt/2
+            vector g1, g2;
+            symmTensor2D C, Edot;
+            triangleStrain
+            (
+                ti, x1, x2, x3, v_[tp[0]], v_[tp[1]], v_[tp[2]],
+                g1, g2, C, Edot
+            );
+            triC_[ti] = C;
+
+            const scalar w = triWeight_[ti];
+            const scalar V0 = w*triA0_[ti]*triH0_[ti];
+
+            membraneLaw::response r;
+            law_->stress(C, Edot, lawPoint(triFace_[ti]), V0, r);
+            const symmTensor2D& S = r.S;
+            triEta_[ti] = r.eta;
+            viscousPower_ += r.power;
+            triS_[ti] = S;
+            triS_[ti] = S;
+
+            const vector P1 = g1*S.xx() + g2*S.xy();
+            const vector P2 = g1*S.xy() + g2*S.yy();
+
+            forAll(tp, a)
+            {
+                fInt_[tp[a]] += V0*(P1*G[a].x() + P2*G[a].y());
+            }
+
+            internalEnergy_ += V0*r.W;
+
+            const vector A3 = (w/6)*((x2 - x1) ^ (x3 - x1));
+            nodeArea_[tp[0]] += A3;
+            nodeArea_[tp[1]] += A3;
+            nodeArea_[tp[2]] += A3;
+
+            V += (w/6)*(x1 & (x2 ^ x3));
         }
-
-        internalEnergy_ += V0*r.W;
-
-        const vector A3 = (w/6)*((x2 - x1) ^ (x3 - x1));
-        nodeArea_[tp[0]] += A3;
-        nodeArea_[tp[1]] += A3;
-        nodeArea_[tp[2]] += A3;
-
-        V += (w/6)*(x1 & (x2 ^ x3));
-    }
     }
     catch (const Foam::error&)
     {
