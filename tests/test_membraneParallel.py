@@ -19,7 +19,8 @@ monitor).
   pressure, enclosed volume and energies; the sheet exchange file written
   whole by the master; a restart from a decomposed write time; bending
   (serial only) stops in parallel with a message;
-- slow tier: the same implicit, and the coarse hat forming
+- slow tier: the same implicit, volume control (explicit and implicit),
+  and the coarse hat forming
   (hatSection/forming, implicit, activeSet contact, heat, fibres) to 1 s.
 """
 
@@ -266,3 +267,30 @@ def test_parallel_hat_forming(tmp_path, foam_env):
     for time in ("0.5", "1"):
         assert_same_points(serial, parallel, time)
         assert_whole_sheet(serial, parallel, time)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("scheme", ["explicit", "implicit"])
+def test_parallel_volume_control(tmp_path, foam_env, scheme):
+    """Volume control (the pressure an unknown of each step: the sums over
+    the nodes of all ranks, explicit; the bordered Newton system gathered
+    on the master, implicit): serial and 2 ranks to 1e-8 (measured 5e-11
+    on the explicit pressure, 0 implicit)."""
+    coeffs = ("integration implicit;\n"
+              "implicitCoeffs { deltaT 0.01; maxDeltaT 0.02; }"
+              if scheme == "implicit" else "")
+    end = 0.3 if scheme == "implicit" else 0.05
+    serial = inflation(tmp_path, end, end, coeffs)
+    props = serial / "constant" / "membraneProperties"
+    text = props.read_text()
+    text = re.sub(r"pressure\s+table\s*\((?:\s*\([^)]*\))*\s*\);",
+                  "volume table ((0 0) (2 0.004) (2.2 0.004));", text)
+    assert "volume table" in text
+    props.write_text(text)
+    parallel = prepare(serial, foam_env, mesh_inflation(foam_env))
+    ls, lp = run_both(foam_env, serial, parallel)
+    assert "Volume control" in lp
+    ms = assert_same_monitor(serial, parallel)
+    assert ms["pressure"][-1] > 0
+    assert_same_points(serial, parallel, "%g" % end)
+    assert_whole_sheet(serial, parallel, "%g" % end)
