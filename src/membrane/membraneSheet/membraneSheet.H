@@ -562,10 +562,11 @@ public:
             //- Dissipation of the implicit scheme [J]
             scalar schemeDissipation() const
             {
-                return schemeDissipation_;
+                return returnReduce(schemeDissipation_, sumOp<scalar>());
             }
 
-            //- Add to the dissipation of the implicit scheme [J]
+            //- Add this processor's part (its counted nodes) to the
+            //  dissipation of the implicit scheme [J]
             void addSchemeDissipation(const scalar D)
             {
                 schemeDissipation_ += D;

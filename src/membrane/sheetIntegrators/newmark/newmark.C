@@ -903,7 +903,8 @@ bool Foam::sheetIntegrators::newmark::advance
         scalar D = 0;
         forAll(x, i)
         {
-            if (sheet.clamped()[i]) continue;
+            // a shared node once (the access function sums the ranks)
+            if (sheet.clamped()[i] || !nodes.counted(i)) continue;
             const vector dx = x[i] - x0[i];
             D +=
                 0.5*m[i]*((aStart[i] + a1[i]) & dx)
