@@ -48,15 +48,34 @@
         phases.append({&beta1Ptr(), &mixture.rho1(), &mixture.psi1()});
     }
 
+    // Newton once the outer iterations of the step are near the answer
+    // (the measure of the last below viscosityNewtonResidual): from far
+    // (the first iteration of a step, where p is the last step's) the
+    // tangent of a strongly shear-thinning law overshoots (n = 0.2 film:
+    // the shear rate of an iterate up to 1e6 times the answer's)
+    const bool newtonNow =
+        viscosityNewton && !pimple.firstIter()
+     && pResidual < viscosityNewtonResidual;
+
     const bool refactorise =
         pimple.firstIter() || !reuseFactors
-     || pResidual > reuseFactorsMaxRate*pResidualBefore;
+     || pResidual > reuseFactorsMaxRate*pResidualBefore
+     || newtonNow != newtonLast;
+    newtonLast = newtonNow;
     const scalar pResidualLast = pResidual;
+
+    // Newton: the viscosity's derivative with respect to the strain rate
+    // (PIMPLE viscosityLinearisation)
+    tmp<volSymmTensorField> tdmudD;
+    if (newtonNow)
+    {
+        tdmudD = mixture.viscosityDerivative(gradU);
+    }
 
     phi = coupledUp().solve
     (
         UEqn, pEqnComp, phases, phi, tmp<surfaceScalarField>(muf), U, p,
-        refactorise
+        refactorise, tdmudD.valid() ? &tdmudD() : nullptr
     );
 
     // The convergence measure of the segregated loop

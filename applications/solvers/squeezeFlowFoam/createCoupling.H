@@ -16,6 +16,60 @@ if (coupling != "segregated" && coupling != "coupled")
 }
 Info<< "Pressure-velocity coupling " << coupling << nl << endl;
 
+// The linearisation of the shear-rate dependent viscosity in the coupled
+// solve, PIMPLE viscosityLinearisation: Picard (default: the viscosity of
+// the last iterate, frozen in the block solve) or Newton (its derivative
+// in the block matrix as well, coupledUpSolver; the converged answer is
+// the same)
+const word viscosityLinearisation
+(
+    pimpleDict.getOrDefault<word>("viscosityLinearisation", "Picard")
+);
+if
+(
+    viscosityLinearisation != "Picard" && viscosityLinearisation != "Newton"
+)
+{
+    FatalIOErrorInFunction(pimpleDict)
+        << "Unknown viscosityLinearisation " << viscosityLinearisation
+        << " in " << pimpleDict.name() << "; valid: Picard, Newton"
+        << exit(FatalIOError);
+}
+if (viscosityLinearisation == "Newton" && coupling != "coupled")
+{
+    FatalIOErrorInFunction(pimpleDict)
+        << "viscosityLinearisation Newton in " << pimpleDict.name()
+        << " needs coupling coupled (the segregated loop's momentum"
+        << " diagonal is its pressure operator); found coupling "
+        << coupling << exit(FatalIOError);
+}
+if (viscosityLinearisation == "Newton" && faceShearRate)
+{
+    FatalIOErrorInFunction(pimpleDict)
+        << "viscosityLinearisation Newton in " << pimpleDict.name()
+        << " linearises the cell viscosities (faceShearRate no); found"
+        << " faceShearRate yes in " << squeezeFlowProperties.name()
+        << exit(FatalIOError);
+}
+const bool viscosityNewton = viscosityLinearisation == "Newton";
+
+// ... from the outer iteration after one whose convergence measure fell
+// below viscosityNewtonResidual (PIMPLE, default 0.1); Picard before
+const scalar viscosityNewtonResidual
+(
+    viscosityNewton
+  ? formFlow::readPositiveCoeff(pimpleDict, "viscosityNewtonResidual", 0.1)
+  : 0
+);
+
+// Newton in the last outer iteration (a switch refactorises)
+bool newtonLast = false;
+if (coupling == "coupled")
+{
+    Info<< "coupled: viscosityLinearisation " << viscosityLinearisation
+        << nl << endl;
+}
+
 autoPtr<coupledUpSolver> coupledUpPtr;
 if (coupling == "coupled")
 {

@@ -146,7 +146,8 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
     const tmp<surfaceScalarField>& muf,
     volVectorField& U,
     volScalarField& p,
-    const bool refactorise
+    const bool refactorise,
+    const volSymmTensorField* dmudD
 )
 {
     const fvMesh& mesh = mesh_;
@@ -661,6 +662,144 @@ Foam::tmp<Foam::surfaceScalarField> Foam::coupledUpSolver::solve
                         }
                     }
                 }
+            }
+        }
+    }
+
+    // Newton for the viscosity's dependence on U: the viscous flux of a
+    // face in UEqn.H is mu_f q_f, q_f = snGrad(U)|Sf| + Sf .
+    // interpolate(dev2(grad(U)^T)), with mu_f the linear interpolate of
+    // the cell viscosities, each a function of its cell's strain rate
+    // D_X = symm(grad(U))_X (Gauss linear: the face values of U over
+    // V_X); so d(mu_f) = sum_X w_X G_X : dD_X, G = dmudD.  Its Jacobian
+    // -(+) q_f d(mu_f) in the owner (neighbour) rows, on both sides
+    // (deferred, the converged equations unchanged).  The lagged (Picard)
+    // viscosity leaves an error of dln(mu)/dln(shearRate) (-0.7 at
+    // n = 0.3) of the shear stress's change per outer iteration
+    if (muf.valid() && dmudD)
+    {
+        const volSymmTensorField& G = *dmudD;
+        const volTensorField gradU(fvc::grad(U));
+        const surfaceVectorField q
+        (
+            fvc::snGrad(U)*magSf
+          + (Sf & fvc::interpolate(dev2(Foam::T(gradU))))
+        );
+
+        PtrList<vectorField> vIC(mesh.boundary().size());
+        forAll(mesh.boundary(), patchi)
+        {
+            vIC.set
+            (
+                patchi,
+                new vectorField
+                (
+                    U.boundaryField()[patchi].valueInternalCoeffs
+                    (
+                        w.boundaryField()[patchi]
+                    )
+                )
+            );
+        }
+
+        // -sign_r qf d(mu) into the rows r, d(mu) = wX GX : dD_X
+        const auto addViscosity = [&]
+        (
+            const vector& qf,
+            const FixedList<label, 2>& rows,
+            const FixedList<scalar, 2>& signs,
+            label nRows,
+            label X,
+            const symmTensor& GX,
+            scalar wX
+        )
+        {
+            if (wX == 0 || magSqr(GX) == 0)
+            {
+                return;
+            }
+            for (const cellFace& f2 : faces[X])
+            {
+                // G_X : symm(S2 dU_f2)/V_X = (G_X . S2) . dU_f2/V_X
+                FixedList<label, 2> Ys;
+                FixedList<vector, 2> wYs;
+                label nY = 0;
+                vector GS;
+                if (f2.patchi < 0)
+                {
+                    const scalar s2 = own[f2.i] == X ? 1 : -1;
+                    GS = s2*(GX & Sf[f2.i]);
+                    Ys[0] = own[f2.i];
+                    wYs[0] = w[f2.i]*vector::one;
+                    Ys[1] = nei[f2.i];
+                    wYs[1] = (1 - w[f2.i])*vector::one;
+                    nY = 2;
+                }
+                else
+                {
+                    GS = GX & Sf.boundaryField()[f2.patchi][f2.i];
+                    Ys[0] = X;
+                    wYs[0] = vIC[f2.patchi][f2.i];
+                    nY = 1;
+                }
+                GS *= wX/V[X];
+
+                for (label y = 0; y < nY; ++y)
+                {
+                    const label Y = Ys[y];
+                    forAll(cmpts_, kj)
+                    {
+                        const direction j = cmpts_[kj];
+                        const scalar c = GS[j]*wYs[y][j];
+                        if (c == 0)
+                        {
+                            continue;
+                        }
+                        forAll(cmpts_, ka)
+                        {
+                            const direction a = cmpts_[ka];
+                            for (label r = 0; r < nRows; ++r)
+                            {
+                                const scalar v = -signs[r]*qf[a]*c;
+                                if (v == 0)
+                                {
+                                    continue;
+                                }
+                                T.emplace_back
+                                (
+                                    iU(rows[r], ka), iU(Y, kj), v
+                                );
+                                rhs[iU(rows[r], ka)] += v*U[Y][j];
+                            }
+                        }
+                    }
+                }
+            }
+        };
+
+        for (label facei = 0; facei < nInt; ++facei)
+        {
+            const label P = own[facei];
+            const label N = nei[facei];
+            addViscosity(q[facei], {P, N}, {1, -1}, 2, P, G[P], w[facei]);
+            addViscosity
+            (
+                q[facei], {P, N}, {1, -1}, 2, N, G[N], 1 - w[facei]
+            );
+        }
+
+        // A patch face: mu_b the law at its cell's strain rate
+        forAll(mesh.boundary(), patchi)
+        {
+            const labelUList& fc = mesh.boundary()[patchi].faceCells();
+            forAll(fc, i)
+            {
+                const label P = fc[i];
+                addViscosity
+                (
+                    q.boundaryField()[patchi][i], {P, P}, {1, 0}, 1, P,
+                    G.boundaryField()[patchi][i], 1
+                );
             }
         }
     }

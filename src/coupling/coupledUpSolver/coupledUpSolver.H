@@ -127,7 +127,11 @@ public:
         //  phases (beta_i = alpha_i/rho_i, rho_i, psi_i) and the lagged relative
         //  flux phiRel linearise the convective part of the
         //  compressibilities the same way.  Without refactorise the LU
-        //  factors of the last factorised system precondition this one
+        //  factors of the last factorised system precondition this one.
+        //  With dmudD, the derivative G of the cell viscosity with respect
+        //  to its cell's strain rate (meltAirMixture::viscosityDerivative,
+        //  muf its linear interpolate), the viscosity's dependence on U is
+        //  linearised as well (Newton), on both sides
         tmp<surfaceScalarField> solve
         (
             const fvVectorMatrix& UEqn,
@@ -137,7 +141,8 @@ public:
             const tmp<surfaceScalarField>& muf,
             volVectorField& U,
             volScalarField& p,
-            const bool refactorise = true
+            const bool refactorise = true,
+            const volSymmTensorField* dmudD = nullptr
         );
 };
 

@@ -108,6 +108,25 @@ inline Foam::scalar Foam::meltAirMixture::mixtureMu
 }
 
 
+inline Foam::scalar Foam::meltAirMixture::mixtureDlnMu
+(
+    const scalar alpha1,
+    const scalar T,
+    const scalar shearRate,
+    const scalar p,
+    const scalar X
+) const
+{
+    const scalar a1 = min(max(alpha1, scalar(0)), scalar(1));
+    const scalar eta = meltViscosity_.eta(T, shearRate, p);
+    const scalar mu = mixtureMu(alpha1, T, shearRate, p, X);
+
+    return
+        a1*(1 - X)*eta*meltViscosity_.dlnEtaDlnShearRate(T, shearRate, p)
+       /max(mu, VSMALL);
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::meltAirMixture::meltAirMixture
@@ -362,6 +381,89 @@ Foam::tmp<Foam::surfaceScalarField> Foam::meltAirMixture::faceViscosity
     }
 
     return tmuf;
+}
+
+
+Foam::tmp<Foam::volSymmTensorField>
+Foam::meltAirMixture::viscosityDerivative(const volTensorField& gradU) const
+{
+    tmp<volSymmTensorField> tG
+    (
+        new volSymmTensorField
+        (
+            IOobject
+            (
+                "viscosityDerivative",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            mesh_,
+            dimensionedSymmTensor(dimDynamicViscosity*dimTime, Zero),
+            calculatedFvPatchScalarField::typeName
+        )
+    );
+    volSymmTensorField& G = tG.ref();
+
+    // mu m D/(D:D): dmu = mu m dshearRate/shearRate, and
+    // dshearRate/shearRate = D:dD/(D:D) for shearRate = sqrt(2 D:D)
+    const auto point = [&]
+    (
+        const symmTensor& D,
+        const scalar mu,
+        const scalar alpha1,
+        const scalar T,
+        const scalar shearRate,
+        const scalar p,
+        const scalar X
+    )
+    {
+        const scalar DD = D && D;
+        if (DD < VSMALL)
+        {
+            return symmTensor(Zero);
+        }
+        return symmTensor
+        (
+            mu*mixtureDlnMu(alpha1, T, shearRate, p, X)*D/DD
+        );
+    };
+
+    const scalarField& Xc = X_.primitiveField();
+    forAll(G, celli)
+    {
+        G[celli] = point
+        (
+            symm(gradU[celli]), mu_[celli], alpha1_[celli], T_[celli],
+            shearRate_[celli], p_[celli], Xc[celli]
+        );
+    }
+
+    // A patch value of mu is the law at the cell's shear rate
+    // (correctViscosity): its derivative is with respect to the cell's D
+    forAll(G.boundaryField(), patchi)
+    {
+        const labelUList& fc = mesh_.boundary()[patchi].faceCells();
+        fvPatchSymmTensorField& Gp = G.boundaryFieldRef()[patchi];
+        forAll(Gp, facei)
+        {
+            const label celli = fc[facei];
+            Gp[facei] = point
+            (
+                symm(gradU[celli]),
+                mu_.boundaryField()[patchi][facei],
+                alpha1_.boundaryField()[patchi][facei],
+                T_.boundaryField()[patchi][facei],
+                shearRate_[celli],
+                p_.boundaryField()[patchi][facei],
+                X_.boundaryField()[patchi][facei]
+            );
+        }
+    }
+
+    return tG;
 }
 
 

@@ -168,6 +168,18 @@ class meltAirMixture
             const scalar X
         ) const;
 
+        //- dln(mu)/dln(shearRate) of that mixture viscosity: the melt's
+        //  law slope weighted by its share (1 - X) alpha1 eta/mu of mu
+        //  (etaSolid and the air are Newtonian)
+        inline scalar mixtureDlnMu
+        (
+            const scalar alpha1,
+            const scalar T,
+            const scalar shearRate,
+            const scalar p,
+            const scalar X
+        ) const;
+
 
 public:
 
@@ -304,6 +316,19 @@ public:
             tmp<surfaceScalarField> faceViscosity
             (
                 const volVectorField& U,
+                const volTensorField& gradU
+            ) const;
+
+            //- The derivative of the viscosity mu (of correctViscosity,
+            //  the cells' and the patch values) with respect to the
+            //  strain rate D = symm(gradU) of its cell:
+            //  dmu = G : dD, G = mu m D/(D:D), m = dln(mu)/dln(shearRate)
+            //  of the mixture (the viscosity law's slope weighted by the
+            //  melt's share of mu; air and etaSolid Newtonian), zero at
+            //  rest.  For the Newton linearisation of the momentum
+            //  (squeezeFlowFoam PIMPLE viscosityLinearisation Newton)
+            tmp<volSymmTensorField> viscosityDerivative
+            (
                 const volTensorField& gradU
             ) const;
 

@@ -110,6 +110,14 @@ public:
 
         //- Zero-shear viscosity eta0 [Pa s]
         virtual scalar eta0(const scalar T, const scalar p) const;
+
+        //- dln(eta)/dln(shearRate) [-] at T [K], shearRate [1/s], p [Pa]
+        virtual scalar dlnEtaDlnShearRate
+        (
+            const scalar T,
+            const scalar shearRate,
+            const scalar p
+        ) const;
 };
 
 

@@ -140,4 +140,23 @@ Foam::scalar Foam::viscosityLaws::CrossWLF::eta
 }
 
 
+Foam::scalar Foam::viscosityLaws::CrossWLF::dlnEtaDlnShearRate
+(
+    const scalar T,
+    const scalar shearRate,
+    const scalar p
+) const
+{
+    // eta = etaInf + (eta0 - etaInf)/(1 + x), x = (eta0 shearRate/tauStar)^(1-n):
+    // d eta/dln(shearRate) = -(eta0 - etaInf) (1 - n) x/(1 + x)^2, in
+    // [n - 1, 0] relative to eta
+    const scalar eta0 = this->eta0(T, p);
+    const scalar x =
+        pow(eta0*max(shearRate, scalar(0))/tauStar_, 1 - n_);
+    const scalar eta = etaInf_ + (eta0 - etaInf_)/(1 + x);
+
+    return -(eta0 - etaInf_)*(1 - n_)*x/sqr(1 + x)/max(eta, VSMALL);
+}
+
+
 // ************************************************************************* //

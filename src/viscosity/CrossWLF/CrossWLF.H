@@ -193,6 +193,14 @@ public:
 
         //- Zero-shear viscosity [Pa s] at T [K], p [Pa], capped at etaMax
         virtual scalar eta0(const scalar T, const scalar p) const;
+
+        //- dln(eta)/dln(shearRate) [-] at T [K], shearRate [1/s], p [Pa]
+        virtual scalar dlnEtaDlnShearRate
+        (
+            const scalar T,
+            const scalar shearRate,
+            const scalar p
+        ) const;
 };
 
 

@@ -93,4 +93,18 @@ Foam::scalar Foam::viscosityLaws::powerLaw::eta0
 }
 
 
+Foam::scalar Foam::viscosityLaws::powerLaw::dlnEtaDlnShearRate
+(
+    const scalar,
+    const scalar shearRate,
+    const scalar
+) const
+{
+    // n - 1 between the clips, 0 where eta is clipped to etaMin or etaMax
+    const scalar etaLaw = K_*pow(max(shearRate, ROOTVSMALL), n_ - 1);
+
+    return (etaLaw > etaMin_ && etaLaw < etaMax_) ? n_ - 1 : 0;
+}
+
+
 // ************************************************************************* //

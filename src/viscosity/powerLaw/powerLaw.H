@@ -111,6 +111,14 @@ public:
         //- Zero-shear limit [Pa s]: etaMax (n < 1), K (n = 1),
         //  etaMin (n > 1)
         virtual scalar eta0(const scalar T, const scalar p) const;
+
+        //- dln(eta)/dln(shearRate) [-] at T [K], shearRate [1/s], p [Pa]
+        virtual scalar dlnEtaDlnShearRate
+        (
+            const scalar T,
+            const scalar shearRate,
+            const scalar p
+        ) const;
 };
 
 

@@ -120,6 +120,21 @@ public:
 
         //- Zero-shear viscosity [Pa s] at T [K] and absolute p [Pa]
         virtual scalar eta0(const scalar T, const scalar p) const = 0;
+
+        //- The logarithmic slope dln(eta)/dln(shearRate) [-] at T [K],
+        //  shearRate [1/s], p [Pa]: the shear stress eta shearRate has
+        //  the tangent eta (1 + slope) (the Newton linearisation of the
+        //  momentum, squeezeFlowFoam PIMPLE viscosityLinearisation).
+        //  Default 0 (a law without shear thinning)
+        virtual scalar dlnEtaDlnShearRate
+        (
+            const scalar T,
+            const scalar shearRate,
+            const scalar p
+        ) const
+        {
+            return 0;
+        }
 };
 
 
