@@ -53,8 +53,18 @@
     // (the first iteration of a step, where p is the last step's) the
     // tangent of a strongly shear-thinning law overshoots (n = 0.2 film:
     // the shear rate of an iterate up to 1e6 times the answer's)
+    // ... and back to Picard for the rest of the step once a Newton
+    // iteration raised the measure
+    if (pimple.firstIter())
+    {
+        newtonFailed = false;
+    }
+    else if (newtonLast && pResidual > pResidualBefore)
+    {
+        newtonFailed = true;
+    }
     const bool newtonNow =
-        viscosityNewton && !pimple.firstIter()
+        viscosityNewton && !pimple.firstIter() && !newtonFailed
      && pResidual < viscosityNewtonResidual;
 
     const bool refactorise =

@@ -64,6 +64,9 @@ const scalar viscosityNewtonResidual
 
 // Newton in the last outer iteration (a switch refactorises)
 bool newtonLast = false;
+
+// A Newton iteration of this step raised the convergence measure
+bool newtonFailed = false;
 if (coupling == "coupled")
 {
     Info<< "coupled: viscosityLinearisation " << viscosityLinearisation
