@@ -63,9 +63,22 @@
     {
         newtonFailed = true;
     }
-    const bool newtonNow =
+    bool newtonNow =
         viscosityNewton && !pimple.firstIter() && !newtonFailed
      && pResidual < viscosityNewtonResidual;
+
+    // Newton: the viscosity's derivative with respect to the strain rate
+    // (none for a Newtonian melt: no term, no refactorisation)
+    tmp<volSymmTensorField> tdmudD;
+    if (newtonNow)
+    {
+        tdmudD = mixture.viscosityDerivative(gradU);
+        if (gMax(mag(tdmudD().primitiveField())()) == 0)
+        {
+            tdmudD.clear();
+            newtonNow = false;
+        }
+    }
 
     const bool refactorise =
         pimple.firstIter() || !reuseFactors
@@ -73,14 +86,6 @@
      || newtonNow != newtonLast;
     newtonLast = newtonNow;
     const scalar pResidualLast = pResidual;
-
-    // Newton: the viscosity's derivative with respect to the strain rate
-    // (PIMPLE viscosityLinearisation)
-    tmp<volSymmTensorField> tdmudD;
-    if (newtonNow)
-    {
-        tdmudD = mixture.viscosityDerivative(gradU);
-    }
 
     phi = coupledUp().solve
     (
