@@ -48,15 +48,49 @@
         phases.append({&beta1Ptr(), &mixture.rho1(), &mixture.psi1()});
     }
 
+    // Newton once the outer iterations of the step are near the answer
+    // (the measure of the last below viscosityNewtonResidual): from far
+    // (the first iteration of a step, where p is the last step's) the
+    // tangent of a strongly shear-thinning law overshoots (n = 0.2 film:
+    // the shear rate of an iterate up to 1e6 times the answer's)
+    // ... and back to Picard for the rest of the step once a Newton
+    // iteration raised the measure
+    if (pimple.firstIter())
+    {
+        newtonFailed = false;
+    }
+    else if (newtonLast && pResidual > pResidualBefore)
+    {
+        newtonFailed = true;
+    }
+    bool newtonNow =
+        viscosityNewton && !pimple.firstIter() && !newtonFailed
+     && pResidual < viscosityNewtonResidual;
+
+    // Newton: the viscosity's derivative with respect to the strain rate
+    // (none for a Newtonian melt: no term, no refactorisation)
+    tmp<volSymmTensorField> tdmudD;
+    if (newtonNow)
+    {
+        tdmudD = mixture.viscosityDerivative(gradU);
+        if (gMax(mag(tdmudD().primitiveField())()) == 0)
+        {
+            tdmudD.clear();
+            newtonNow = false;
+        }
+    }
+
     const bool refactorise =
         pimple.firstIter() || !reuseFactors
-     || pResidual > reuseFactorsMaxRate*pResidualBefore;
+     || pResidual > reuseFactorsMaxRate*pResidualBefore
+     || newtonNow != newtonLast;
+    newtonLast = newtonNow;
     const scalar pResidualLast = pResidual;
 
     phi = coupledUp().solve
     (
         UEqn, pEqnComp, phases, phi, tmp<surfaceScalarField>(muf), U, p,
-        refactorise
+        refactorise, tdmudD.valid() ? &tdmudD() : nullptr
     );
 
     // The convergence measure of the segregated loop
