@@ -143,6 +143,7 @@ SourceFiles
 #include "vector2D.H"
 #include "symmTensor2D.H"
 #include "membraneLaw.H"
+#include "membraneElement.H"
 #include "thicknessModel.H"
 #include "sheetLoads.H"
 #include "toolContact.H"
@@ -771,11 +772,9 @@ public:
             //- The tangent of every triangle at the current trial state:
             //  d(f_int - f_pressure)/dx of its 9 nodal coordinates with
             //  the velocities v(x) of the scheme, dv/dx = dvdx [1/s].
-            //  Element-level central differences of the element force:
-            //  the rate dependence of the viscous law (dS/dEdot, which
-            //  the laws' tangent() does not give), the wrinkling
-            //  relaxation, the geometric term and the follower pressure
-            //  are all in it.  Kt(nodes, Ke) is called with the element's
+            //  The analytic tangent of membraneElement: the law's dS/dC
+            //  and dS/dEdot (tangents()), the geometric term and the
+            //  follower pressure.  Kt(nodes, Ke) is called with the element's
             //  point labels and its 3N x 3N block (rows and columns
             //  node-major, x y z): the 9x9 of every triangle, then the
             //  bending elements' (sheetBending::tangents)

@@ -29,30 +29,13 @@ void Foam::membraneSheet::triangleForce
 ) const
 {
     // The element part of calcForces, at given node states
-    const FixedList<vector2D, 3>& G = triGrad_[ti];
-
-    vector g1, g2;
-    symmTensor2D C, Edot;
-    triangleStrain(ti, x[0], x[1], x[2], v[0], v[1], v[2], g1, g2, C, Edot);
-
     const scalar w = triWeight_[ti];
-    const scalar V0 = w*triA0_[ti]*triH0_[ti];
-
-    membraneLaw::response r;
-    law_->stress(C, Edot, lawPoint(triFace_[ti]), V0, r);
-    const symmTensor2D& S = r.S;
-
-    const vector P1 = g1*S.xx() + g2*S.xy();
-    const vector P2 = g1*S.xy() + g2*S.yy();
-
-    // The follower pressure p A_vec/3 on each node
-    const vector A3 =
-        (loads_.pressure()*w/6)*((x[1] - x[0]) ^ (x[2] - x[0]));
-
-    forAll(f, a)
-    {
-        f[a] = V0*(P1*G[a].x() + P2*G[a].y()) - A3;
-    }
+    const membraneElement element
+    (
+        *law_, triGrad_[ti], w*triA0_[ti]*triH0_[ti],
+        loads_.pressure()*w/6
+    );
+    element.force(lawPoint(triFace_[ti]), x, v, f);
 }
 
 

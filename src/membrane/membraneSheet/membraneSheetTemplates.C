@@ -24,14 +24,13 @@ void Foam::membraneSheet::triangleTangents
     BlockFunction Kt
 ) const
 {
-    // Central differences of the element force: O(eps^2) accurate, so that
-    // Newton converges quadratically down to about eps^2 relative.  The
-    // step is relative to the triangle's size
-    const scalar eps = 1e-6;
-
+    // The analytic element tangent (membraneElement): one stress and one
+    // tangents() call of the law a triangle, where the central difference
+    // of the element force took 18
     scalarSquareMatrix Ke(9, Zero);
-    FixedList<vector, 3> xe, ve, fp, fm;
+    FixedList<vector, 3> xe, ve;
     labelList nodes(3);
+    const scalar p = loads_.pressure();
 
     forAll(triPoints_, ti)
     {
@@ -40,47 +39,16 @@ void Foam::membraneSheet::triangleTangents
         {
             xe[a] = x_[tp[a]];
             ve[a] = v_[tp[a]];
-        }
-        const scalar h =
-            eps
-           *max
-            (
-                mag(xe[1] - xe[0]),
-                max(mag(xe[2] - xe[1]), mag(xe[0] - xe[2]))
-            );
-
-        for (label b = 0; b < 3; ++b)
-        {
-            for (direction j = 0; j < 3; ++j)
-            {
-                const scalar x0 = xe[b][j];
-                const scalar v0 = ve[b][j];
-
-                xe[b][j] = x0 + h;
-                ve[b][j] = v0 + dvdx*h;
-                triangleForce(ti, xe, ve, fp);
-
-                xe[b][j] = x0 - h;
-                ve[b][j] = v0 - dvdx*h;
-                triangleForce(ti, xe, ve, fm);
-
-                xe[b][j] = x0;
-                ve[b][j] = v0;
-
-                for (label a = 0; a < 3; ++a)
-                {
-                    for (direction i = 0; i < 3; ++i)
-                    {
-                        Ke(3*a + i, 3*b + j) = (fp[a][i] - fm[a][i])/(2*h);
-                    }
-                }
-            }
-        }
-
-        forAll(tp, a)
-        {
             nodes[a] = tp[a];
         }
+
+        const scalar w = triWeight_[ti];
+        const membraneElement element
+        (
+            *law_, triGrad_[ti], w*triA0_[ti]*triH0_[ti], p*w/6
+        );
+        element.tangent(lawPoint(triFace_[ti]), xe, ve, dvdx, Ke);
+
         Kt(nodes, Ke);
     }
 

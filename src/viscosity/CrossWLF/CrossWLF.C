@@ -140,4 +140,25 @@ Foam::scalar Foam::viscosityLaws::CrossWLF::eta
 }
 
 
+Foam::scalar Foam::viscosityLaws::CrossWLF::etaAndSlope
+(
+    const scalar T,
+    const scalar shearRate,
+    const scalar p,
+    scalar& dEtaDShearRate
+) const
+{
+    const scalar eta0 = this->eta0(T, p);
+    const scalar g = max(shearRate, scalar(0));
+
+    // eta = etaInf + (eta0 - etaInf)/(1 + u), u = (eta0 g/tau*)^(1 - n):
+    // deta/dg = -(eta0 - etaInf)(1 - n) u/(g (1 + u)^2), 0 at rest (the
+    // membrane's stress ~ g eta makes the product vanish there)
+    const scalar u = pow(eta0*g/tauStar_, 1 - n_);
+    const scalar a = (eta0 - etaInf_)/(1 + u);
+    dEtaDShearRate = g > VSMALL ? -a*(1 - n_)*u/(g*(1 + u)) : 0;
+    return etaInf_ + a;
+}
+
+
 // ************************************************************************* //

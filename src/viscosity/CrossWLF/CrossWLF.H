@@ -193,6 +193,15 @@ public:
 
         //- Zero-shear viscosity [Pa s] at T [K], p [Pa], capped at etaMax
         virtual scalar eta0(const scalar T, const scalar p) const;
+
+        //- The viscosity and dEta/dShearRate [Pa s^2] (one pow)
+        virtual scalar etaAndSlope
+        (
+            const scalar T,
+            const scalar shearRate,
+            const scalar p,
+            scalar& dEtaDShearRate
+        ) const;
 };
 
 

@@ -32,4 +32,22 @@ Foam::viscosityLaw::viscosityLaw(const dictionary&)
 {}
 
 
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::viscosityLaw::etaAndSlope
+(
+    const scalar T,
+    const scalar shearRate,
+    const scalar p,
+    scalar& dEtaDShearRate
+) const
+{
+    const scalar g = max(shearRate, scalar(0));
+    const scalar h = 1e-6*max(g, scalar(1e-3));
+    const scalar lo = max(g - h, scalar(0));
+    dEtaDShearRate = (eta(T, g + h, p) - eta(T, lo, p))/(g + h - lo);
+    return eta(T, g, p);
+}
+
+
 // ************************************************************************* //

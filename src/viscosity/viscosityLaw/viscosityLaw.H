@@ -120,6 +120,18 @@ public:
 
         //- Zero-shear viscosity [Pa s] at T [K] and absolute p [Pa]
         virtual scalar eta0(const scalar T, const scalar p) const = 0;
+
+        //- The viscosity [Pa s] and its derivative dEta/dShearRate
+        //  [Pa s^2] at T, shearRate and p (the rate tangent of an
+        //  implicit membrane): by default a central difference of eta()
+        //  with relative step 1e-6, one-sided near zero rate
+        virtual scalar etaAndSlope
+        (
+            const scalar T,
+            const scalar shearRate,
+            const scalar p,
+            scalar& dEtaDShearRate
+        ) const;
 };
 
 

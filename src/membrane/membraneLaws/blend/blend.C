@@ -227,6 +227,63 @@ void Foam::membraneLaws::blend::blendStress
 }
 
 
+Foam::tensor Foam::membraneLaws::blend::tangent
+(
+    const symmTensor2D& C,
+    const symmTensor2D& Edot,
+    const facePoint& f
+) const
+{
+    tensor DC, DE;
+    tangents(C, Edot, f, DC, DE);
+    return DC;
+}
+
+
+void Foam::membraneLaws::blend::tangents
+(
+    const symmTensor2D& C,
+    const symmTensor2D& Edot,
+    const facePoint& f,
+    tensor& DC,
+    tensor& DE
+) const
+{
+    const scalar Xs = f.X;
+
+    DC = Zero;
+    DE = Zero;
+    if (Xs > 0)
+    {
+        // The solid part (elastic: no rate), the step of differenceTangent
+        auto solidS = [&](const symmTensor2D& Cs)
+        {
+            symmTensor2D Sh;
+            scalar Wh;
+            if (solid_)
+            {
+                solidStateStress(Cs, f, Sh, Wh);
+            }
+            else
+            {
+                elastic_->elasticStress(Cs, f.facei, Sh, Wh);
+            }
+            return Sh;
+        };
+        const scalar h = 1e-6*max(0.5*(mag(C.xx()) + mag(C.yy())), SMALL);
+        DC += Xs*centralDifference(solidS, C, h);
+    }
+    if (Xs < 1)
+    {
+        tensor DCv, DEv;
+        viscous_.viscousTangents(C, Edot, f.T, DCv, DEv);
+        const scalar w = (1 - Xs)*f.J;
+        DC += w*DCv;
+        DE += w*DEv;
+    }
+}
+
+
 Foam::scalar Foam::membraneLaws::blend::waveModulus
 (
     const facePoint& f,

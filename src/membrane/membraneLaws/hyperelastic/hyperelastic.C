@@ -203,6 +203,20 @@ void Foam::membraneLaws::hyperelastic::stress
 }
 
 
+void Foam::membraneLaws::hyperelastic::tangents
+(
+    const symmTensor2D& C,
+    const symmTensor2D& Edot,
+    const facePoint& f,
+    tensor& DC,
+    tensor& DE
+) const
+{
+    DC = tangent(C, Edot, f);
+    DE = Zero;
+}
+
+
 void Foam::membraneLaws::hyperelastic::bendingStress
 (
     const symmTensor2D& C,

@@ -135,6 +135,17 @@ public:
             response& r
         ) const;
 
+        //- dS/dC by the central difference (the tension field's
+        //  relaxation has no closed form), no rate dependence
+        virtual void tangents
+        (
+            const symmTensor2D& C,
+            const symmTensor2D& Edot,
+            const facePoint& f,
+            tensor& DC,
+            tensor& DE
+        ) const;
+
         //- The stress without wrinkling
         virtual void bendingStress
         (

@@ -94,6 +94,52 @@ Foam::tensor Foam::membraneLaw::tangent
 }
 
 
+Foam::tensor Foam::membraneLaw::differenceRateTangent
+(
+    const symmTensor2D& C,
+    const symmTensor2D& Edot,
+    const facePoint& f,
+    const scalar eps
+) const
+{
+    // Step relative to the rate, at least eps [1/s] (a sheet at rest)
+    const scalar h =
+        eps*max(0.5*(mag(Edot.xx()) + mag(Edot.yy())) + mag(Edot.xy()), 1);
+
+    tensor D(Zero);
+    for (direction j = 0; j < 3; ++j)
+    {
+        symmTensor2D dE(Zero);
+        dE[j] = h;
+
+        response rp;
+        response rm;
+        stress(C, Edot + dE, f, 1, rp);
+        stress(C, Edot - dE, f, 1, rm);
+
+        for (direction i = 0; i < 3; ++i)
+        {
+            D[3*i + j] = (rp.S[i] - rm.S[i])/(2*h);
+        }
+    }
+    return D;
+}
+
+
+void Foam::membraneLaw::tangents
+(
+    const symmTensor2D& C,
+    const symmTensor2D& Edot,
+    const facePoint& f,
+    tensor& DC,
+    tensor& DE
+) const
+{
+    DC = tangent(C, Edot, f);
+    DE = differenceRateTangent(C, Edot, f, 1e-6);
+}
+
+
 Foam::scalar Foam::membraneLaw::deltaT
 (
     const facePoint& f,

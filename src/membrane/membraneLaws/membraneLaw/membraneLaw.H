@@ -28,7 +28,9 @@ Description
 
     The tangent is the 3x3 map D_ij = dS_i/dC_j on the components
     (11, 12, 22) of S and C (C12 = C21 varied together).  The default is
-    a central difference of stress(); a law may override it.
+    a central difference of stress(); a law may override it.  tangents()
+    gives it with the rate tangent dS/dEdot for the implicit element
+    (membraneElement); the default is again central differences.
 
     The card's families a law needs are taken from the polymerMaterial;
     a law's state (the blend's frozen molten deformation) is written and
@@ -130,6 +132,35 @@ protected:
         tensorField faceFmolten_;
 
 
+    // Protected Member Functions
+
+        //- Central difference D_ij = dS_i/dX_j of a stress function
+        //  S(X) with step h (the components 11, 12, 22; X12 = X21 varied
+        //  together)
+        template<class StressFunction>
+        static tensor centralDifference
+        (
+            const StressFunction& S,
+            const symmTensor2D& X,
+            const scalar h
+        )
+        {
+            tensor D(Zero);
+            for (direction j = 0; j < 3; ++j)
+            {
+                symmTensor2D dX(Zero);
+                dX[j] = h;
+                const symmTensor2D Sp(S(X + dX));
+                const symmTensor2D Sm(S(X - dX));
+                for (direction i = 0; i < 3; ++i)
+                {
+                    D[3*i + j] = (Sp[i] - Sm[i])/(2*h);
+                }
+            }
+            return D;
+        }
+
+
 public:
 
     //- Runtime type information
@@ -229,6 +260,30 @@ public:
 
             //- Central difference of stress() with relative step eps
             tensor differenceTangent
+            (
+                const symmTensor2D& C,
+                const symmTensor2D& Edot,
+                const facePoint& f,
+                const scalar eps
+            ) const;
+
+            //- Both tangents of the implicit element at C and Edot: DC =
+            //  dS/dC [Pa] and DE = dS/dEdot [Pa s] (rows S11, S12, S22;
+            //  columns C11, C12, C22 or Edot11, Edot12, Edot22); default
+            //  tangent() and differenceRateTangent (a law without an
+            //  analytic tangent keeps the differences)
+            virtual void tangents
+            (
+                const symmTensor2D& C,
+                const symmTensor2D& Edot,
+                const facePoint& f,
+                tensor& DC,
+                tensor& DE
+            ) const;
+
+            //- Central difference of stress() in Edot with relative step
+            //  eps (of the size of Edot, at least eps 1/s)
+            tensor differenceRateTangent
             (
                 const symmTensor2D& C,
                 const symmTensor2D& Edot,

@@ -18,6 +18,7 @@ License
 #include "viscous.H"
 #include "viscosityLaw.H"
 #include "polymerMaterial.H"
+#include "tensor2D.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -85,6 +86,108 @@ void Foam::membraneLaws::viscous::viscousStress
         2*eta*(A11*Ci.xy() + A12*Ci.yy() + trd*Ci.xy()),
         2*eta*(A21*Ci.xy() + A22*Ci.yy() + trd*Ci.yy())
     );
+}
+
+
+void Foam::membraneLaws::viscous::viscousTangents
+(
+    const symmTensor2D& C,
+    const symmTensor2D& Edot,
+    const scalar T,
+    tensor& DC,
+    tensor& DE
+) const
+{
+    // S = 2 eta S0, S0 = K + tr(d) Ci with Ci = C^-1, K = Ci Edot Ci,
+    // tr d = Ci:Edot, and the shear rate g^2 = 2 phi, phi = K:Edot
+    // + (tr d)^2.  Along a component B_j of C (dCi = -Ci B_j Ci):
+    //   dK = -Ci B_j K - K B_j Ci,  d(tr d) = -K:B_j,
+    //   dphi = -2 (K Edot Ci):B_j + 2 tr(d) d(tr d);
+    // along a component B_j of Edot:
+    //   dK = Ci B_j Ci,  d(tr d) = Ci:B_j,  dphi = 2 K:B_j + 2 tr(d) Ci:B_j;
+    // and dS = 2 eta dS0 + 2 (deta/dg)/g dphi S0
+    const scalar detC = C.xx()*C.yy() - sqr(C.xy());
+    const tensor2D Ci
+    (
+        C.yy()/detC, -C.xy()/detC,
+        -C.xy()/detC, C.xx()/detC
+    );
+    const tensor2D E(Edot.xx(), Edot.xy(), Edot.xy(), Edot.yy());
+    const tensor2D K((Ci & E) & Ci);
+    const tensor2D KECi((K & E) & Ci);
+    const scalar trd = Ci && E;
+    const scalar phi = (K && E) + sqr(trd);
+
+    const scalar shearRate = Foam::sqrt(max(2*phi, 0));
+    scalar detaDg = 0;
+    const scalar eta =
+        viscosity_.etaAndSlope(T, shearRate, pRef_, detaDg);
+    const scalar detaDphi = shearRate > VSMALL ? detaDg/shearRate : 0;
+
+    const tensor2D S0(K + trd*Ci);
+
+    const tensor2D B[3] =
+    {
+        tensor2D(1, 0, 0, 0),
+        tensor2D(0, 1, 1, 0),
+        tensor2D(0, 0, 0, 1)
+    };
+
+    for (direction j = 0; j < 3; ++j)
+    {
+        const tensor2D CiB(Ci & B[j]);
+        const tensor2D CiBCi(CiB & Ci);
+
+        const scalar dtrdC = -(K && B[j]);
+        const tensor2D dS0C
+        (
+            -(CiB & K) - ((K & B[j]) & Ci) + dtrdC*Ci - trd*CiBCi
+        );
+        const scalar dphiC = -2*(KECi && B[j]) + 2*trd*dtrdC;
+        const tensor2D dSC(2*eta*dS0C + (2*detaDphi*dphiC)*S0);
+
+        const scalar dtrdE = Ci && B[j];
+        const tensor2D dS0E(CiBCi + dtrdE*Ci);
+        const scalar dphiE = 2*(K && B[j]) + 2*trd*dtrdE;
+        const tensor2D dSE(2*eta*dS0E + (2*detaDphi*dphiE)*S0);
+
+        DC[j] = dSC.xx();
+        DC[3 + j] = dSC.xy();
+        DC[6 + j] = dSC.yy();
+        DE[j] = dSE.xx();
+        DE[3 + j] = dSE.xy();
+        DE[6 + j] = dSE.yy();
+    }
+}
+
+
+Foam::tensor Foam::membraneLaws::viscous::tangent
+(
+    const symmTensor2D& C,
+    const symmTensor2D& Edot,
+    const facePoint& f
+) const
+{
+    tensor DC, DE;
+    tangents(C, Edot, f, DC, DE);
+    return DC;
+}
+
+
+void Foam::membraneLaws::viscous::tangents
+(
+    const symmTensor2D& C,
+    const symmTensor2D& Edot,
+    const facePoint& f,
+    tensor& DC,
+    tensor& DE
+) const
+{
+    viscousTangents(C, Edot, f.T, DC, DE);
+
+    // On the current volume, as stress()
+    DC *= f.J;
+    DE *= f.J;
 }
 
 

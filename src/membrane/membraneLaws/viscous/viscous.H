@@ -97,6 +97,18 @@ public:
             scalar& eta
         ) const;
 
+        //- Analytic tangents of viscousStress at C, Edot and T: DC =
+        //  dS/dC [Pa], DE = dS/dEdot [Pa s], with the viscosity's
+        //  dependence on the shear rate (per current volume)
+        void viscousTangents
+        (
+            const symmTensor2D& C,
+            const symmTensor2D& Edot,
+            const scalar T,
+            tensor& DC,
+            tensor& DE
+        ) const;
+
         //- Zero-shear viscosity at T [K] [Pa s]
         scalar eta0(const scalar T) const;
 
@@ -107,6 +119,24 @@ public:
             const facePoint& f,
             const scalar V0,
             response& r
+        ) const;
+
+        //- Analytic dS/dC
+        virtual tensor tangent
+        (
+            const symmTensor2D& C,
+            const symmTensor2D& Edot,
+            const facePoint& f
+        ) const;
+
+        //- Analytic dS/dC and dS/dEdot
+        virtual void tangents
+        (
+            const symmTensor2D& C,
+            const symmTensor2D& Edot,
+            const facePoint& f,
+            tensor& DC,
+            tensor& DE
         ) const;
 
         //- No elastic wave: 0
