@@ -772,9 +772,10 @@ public:
             //- The tangent of every triangle at the current trial state:
             //  d(f_int - f_pressure)/dx of its 9 nodal coordinates with
             //  the velocities v(x) of the scheme, dv/dx = dvdx [1/s].
-            //  The analytic tangent of membraneElement: the law's dS/dC
-            //  and dS/dEdot (tangents()), the geometric term and the
-            //  follower pressure.  Kt(nodes, Ke) is called with the element's
+            //  The analytic tangent of membraneElement (the law's dS/dC
+            //  and dS/dEdot, the geometric term and the follower
+            //  pressure) where the law's analyticTangents(), else the
+            //  element's central difference.  Kt(nodes, Ke) is called with the element's
             //  point labels and its 3N x 3N block (rows and columns
             //  node-major, x y z): the 9x9 of every triangle, then the
             //  bending elements' (sheetBending::tangents)

@@ -24,9 +24,10 @@ void Foam::membraneSheet::triangleTangents
     BlockFunction Kt
 ) const
 {
-    // The analytic element tangent (membraneElement): one stress and one
-    // tangents() call of the law a triangle, where the central difference
-    // of the element force took 18
+    // The analytic element tangent (membraneElement) where the law's
+    // tangents are exact: one stress and one tangents() call of the law a
+    // triangle, where the central difference of the element force (kept
+    // for the other laws) takes 18
     scalarSquareMatrix Ke(9, Zero);
     FixedList<vector, 3> xe, ve;
     labelList nodes(3);
@@ -47,7 +48,15 @@ void Foam::membraneSheet::triangleTangents
         (
             *law_, triGrad_[ti], w*triA0_[ti]*triH0_[ti], p*w/6
         );
-        element.tangent(lawPoint(triFace_[ti]), xe, ve, dvdx, Ke);
+        const membraneLaw::facePoint fp(lawPoint(triFace_[ti]));
+        if (law_->analyticTangents(fp))
+        {
+            element.tangent(fp, xe, ve, dvdx, Ke);
+        }
+        else
+        {
+            element.differenceTangent(fp, xe, ve, dvdx, 1e-6, Ke);
+        }
 
         Kt(nodes, Ke);
     }

@@ -186,6 +186,14 @@ public:
             tensor& DE
         ) const;
 
+        //- Analytic where the face is molten (X = 0) or the solid part
+        //  is the smooth solidState law; the hyperelastic solid part's
+        //  tension field keeps the element difference
+        virtual bool analyticTangents(const facePoint& f) const
+        {
+            return f.X <= 0 || solid_;
+        }
+
         virtual scalar waveModulus
         (
             const facePoint& f,

@@ -281,6 +281,17 @@ public:
                 tensor& DE
             ) const;
 
+            //- Are tangents() exact at face point f, so that the element
+            //  tangent is assembled from them (membraneElement::tangent)?
+            //  Default false: the element keeps the central difference of
+            //  its force (a law whose stress has a switch, as the tension
+            //  field at C = I, is differentiated the way Newton was
+            //  verified with)
+            virtual bool analyticTangents(const facePoint& f) const
+            {
+                return false;
+            }
+
             //- Central difference of stress() in Edot with relative step
             //  eps (of the size of Edot, at least eps 1/s)
             tensor differenceRateTangent

@@ -139,6 +139,12 @@ public:
             tensor& DE
         ) const;
 
+        //- The melt's tangents are analytic
+        virtual bool analyticTangents(const facePoint& f) const
+        {
+            return true;
+        }
+
         //- No elastic wave: 0
         virtual scalar waveModulus
         (

@@ -120,6 +120,8 @@ bool Foam::implicitContacts::activeSet::start
         fcLast_ = Zero;
     }
     nPasses_ = 0;
+    released_.setSize(n);
+    released_ = false;
 
     // The nodes on a tool at the start of the step stay held (their
     // constraint set by the first projection)
@@ -474,10 +476,11 @@ Foam::label Foam::implicitContacts::activeSet::update
             continue;
         }
 
-        // Released where the tool pulls
-        if ((rInt[i] & normal_[i]) < 0)
+        // Released where the tool pulls, once a step (no cycling)
+        if ((rInt[i] & normal_[i]) < 0 && !released_[i])
         {
             toolA_[i] = -1;
+            released_[i] = true;
             ++nReleased_;
             changed = true;
         }

@@ -29,6 +29,11 @@ Description
     converged Newton solve: a node the tool pulls (f_n < 0) is released,
     a new penetration held, and the Newton iteration continues with the
     new set (at most maxActiveSetPasses solves, else the step is cut).
+    A node is released at most once a step: one that penetrates again
+    after its release is held to the end of the step whatever its
+    reaction (else a node whose free motion penetrates and whose held
+    state pulls flips between the two sets until the step is cut; the
+    pull is released at the next step's first update).
     - Coulomb: the regularised friction -mu f_n vt/sqrt(|vt|^2 + eps^2)
       (eps = max(frictionVelocity, frictionSlip/dt), vt relative to the
       tool; a stuck node creeps at most at eps) in the residual
@@ -150,6 +155,9 @@ class activeSet
 
         //- ... and at the end of the last step (the contact work) [N]
         mutable vectorField fcLast_;
+
+        //- Has the node been released in this step? (not again)
+        boolList released_;
 
         //- Active-set updates in this step
         label nPasses_;
