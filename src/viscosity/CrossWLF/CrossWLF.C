@@ -140,22 +140,24 @@ Foam::scalar Foam::viscosityLaws::CrossWLF::eta
 }
 
 
-Foam::scalar Foam::viscosityLaws::CrossWLF::dlnEtaDlnShearRate
+Foam::scalar Foam::viscosityLaws::CrossWLF::etaAndSlope
 (
     const scalar T,
     const scalar shearRate,
-    const scalar p
+    const scalar p,
+    scalar& dEtaDShearRate
 ) const
 {
-    // eta = etaInf + (eta0 - etaInf)/(1 + x), x = (eta0 shearRate/tauStar)^(1-n):
-    // d eta/dln(shearRate) = -(eta0 - etaInf) (1 - n) x/(1 + x)^2, in
-    // [n - 1, 0] relative to eta
     const scalar eta0 = this->eta0(T, p);
-    const scalar x =
-        pow(eta0*max(shearRate, scalar(0))/tauStar_, 1 - n_);
-    const scalar eta = etaInf_ + (eta0 - etaInf_)/(1 + x);
+    const scalar g = max(shearRate, scalar(0));
 
-    return -(eta0 - etaInf_)*(1 - n_)*x/sqr(1 + x)/max(eta, VSMALL);
+    // eta = etaInf + (eta0 - etaInf)/(1 + u), u = (eta0 g/tau*)^(1 - n):
+    // deta/dg = -(eta0 - etaInf)(1 - n) u/(g (1 + u)^2), 0 at rest (the
+    // membrane's stress ~ g eta makes the product vanish there)
+    const scalar u = pow(eta0*g/tauStar_, 1 - n_);
+    const scalar a = (eta0 - etaInf_)/(1 + u);
+    dEtaDShearRate = g > VSMALL ? -a*(1 - n_)*u/(g*(1 + u)) : 0;
+    return etaInf_ + a;
 }
 
 

@@ -93,17 +93,23 @@ Foam::scalar Foam::viscosityLaws::powerLaw::eta0
 }
 
 
-Foam::scalar Foam::viscosityLaws::powerLaw::dlnEtaDlnShearRate
+Foam::scalar Foam::viscosityLaws::powerLaw::etaAndSlope
 (
-    const scalar,
+    const scalar T,
     const scalar shearRate,
-    const scalar
+    const scalar p,
+    scalar& dEtaDShearRate
 ) const
 {
-    // n - 1 between the clips, 0 where eta is clipped to etaMin or etaMax
+    // eta = K g^(n - 1) between the clips: deta/dg = (n - 1) eta/g; 0
+    // where eta is clipped to etaMin or etaMax (and at rest)
+    const scalar e = eta(T, shearRate, p);
     const scalar etaLaw = K_*pow(max(shearRate, ROOTVSMALL), n_ - 1);
-
-    return (etaLaw > etaMin_ && etaLaw < etaMax_) ? n_ - 1 : 0;
+    dEtaDShearRate =
+        (etaLaw > etaMin_ && etaLaw < etaMax_ && shearRate > VSMALL)
+      ? (n_ - 1)*e/shearRate
+      : 0;
+    return e;
 }
 
 

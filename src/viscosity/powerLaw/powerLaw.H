@@ -112,12 +112,13 @@ public:
         //  etaMin (n > 1)
         virtual scalar eta0(const scalar T, const scalar p) const;
 
-        //- dln(eta)/dln(shearRate) [-] at T [K], shearRate [1/s], p [Pa]
-        virtual scalar dlnEtaDlnShearRate
+        //- The viscosity and dEta/dShearRate [Pa s^2], analytic
+        virtual scalar etaAndSlope
         (
             const scalar T,
             const scalar shearRate,
-            const scalar p
+            const scalar p,
+            scalar& dEtaDShearRate
         ) const;
 };
 

@@ -121,19 +121,32 @@ public:
         //- Zero-shear viscosity [Pa s] at T [K] and absolute p [Pa]
         virtual scalar eta0(const scalar T, const scalar p) const = 0;
 
-        //- The logarithmic slope dln(eta)/dln(shearRate) [-] at T [K],
-        //  shearRate [1/s], p [Pa]: the shear stress eta shearRate has
-        //  the tangent eta (1 + slope) (the Newton linearisation of the
-        //  momentum, squeezeFlowFoam PIMPLE viscosityLinearisation).
-        //  Default 0 (a law without shear thinning)
-        virtual scalar dlnEtaDlnShearRate
+        //- The viscosity [Pa s] and its derivative dEta/dShearRate
+        //  [Pa s^2] at T, shearRate and p (the rate tangent of an
+        //  implicit membrane): by default a central difference of eta()
+        //  with relative step 1e-6, one-sided near zero rate
+        virtual scalar etaAndSlope
+        (
+            const scalar T,
+            const scalar shearRate,
+            const scalar p,
+            scalar& dEtaDShearRate
+        ) const;
+
+        //- The logarithmic slope dln(eta)/dln(shearRate) [-] from
+        //  etaAndSlope: the shear stress eta shearRate has the tangent
+        //  eta (1 + slope) (the Newton linearisation of the momentum,
+        //  squeezeFlowFoam PIMPLE viscosityLinearisation); 0 at rest
+        scalar dlnEtaDlnShearRate
         (
             const scalar T,
             const scalar shearRate,
             const scalar p
         ) const
         {
-            return 0;
+            scalar dEta = 0;
+            const scalar eta = etaAndSlope(T, shearRate, p, dEta);
+            return eta > VSMALL ? shearRate*dEta/eta : 0;
         }
 };
 

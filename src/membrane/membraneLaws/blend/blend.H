@@ -167,6 +167,33 @@ public:
             response& r
         ) const;
 
+        //- dS/dC of tangents()
+        virtual tensor tangent
+        (
+            const symmTensor2D& C,
+            const symmTensor2D& Edot,
+            const facePoint& f
+        ) const;
+
+        //- X times the solid part's central difference plus (1 - X) J
+        //  times the melt's analytic tangents
+        virtual void tangents
+        (
+            const symmTensor2D& C,
+            const symmTensor2D& Edot,
+            const facePoint& f,
+            tensor& DC,
+            tensor& DE
+        ) const;
+
+        //- Analytic where the face is molten (X = 0) or the solid part
+        //  is the smooth solidState law; the hyperelastic solid part's
+        //  tension field keeps the element difference
+        virtual bool analyticTangents(const facePoint& f) const
+        {
+            return f.X <= 0 || solid_;
+        }
+
         virtual scalar waveModulus
         (
             const facePoint& f,
