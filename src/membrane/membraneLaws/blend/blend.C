@@ -227,19 +227,6 @@ void Foam::membraneLaws::blend::blendStress
 }
 
 
-Foam::tensor Foam::membraneLaws::blend::tangent
-(
-    const symmTensor2D& C,
-    const symmTensor2D& Edot,
-    const facePoint& f
-) const
-{
-    tensor DC, DE;
-    tangents(C, Edot, f, DC, DE);
-    return DC;
-}
-
-
 void Foam::membraneLaws::blend::tangents
 (
     const symmTensor2D& C,

@@ -167,14 +167,6 @@ public:
             response& r
         ) const;
 
-        //- dS/dC of tangents()
-        virtual tensor tangent
-        (
-            const symmTensor2D& C,
-            const symmTensor2D& Edot,
-            const facePoint& f
-        ) const;
-
         //- X times the solid part's central difference plus (1 - X) J
         //  times the melt's analytic tangents
         virtual void tangents

@@ -90,6 +90,12 @@ Foam::tensor Foam::membraneLaw::tangent
     const facePoint& f
 ) const
 {
+    if (analyticTangents(f))
+    {
+        tensor DC, DE;
+        tangents(C, Edot, f, DC, DE);
+        return DC;
+    }
     return differenceTangent(C, Edot, f, 1e-6);
 }
 

@@ -250,7 +250,8 @@ public:
             }
 
             //- Tangent dS/dC [Pa] at C and Edot (rows: S11, S12, S22;
-            //  columns: C11, C12, C22); default a central difference
+            //  columns: C11, C12, C22): that of tangents() where the law's
+            //  are analytic (analyticTangents), else a central difference
             virtual tensor tangent
             (
                 const symmTensor2D& C,

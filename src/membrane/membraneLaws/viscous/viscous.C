@@ -161,19 +161,6 @@ void Foam::membraneLaws::viscous::viscousTangents
 }
 
 
-Foam::tensor Foam::membraneLaws::viscous::tangent
-(
-    const symmTensor2D& C,
-    const symmTensor2D& Edot,
-    const facePoint& f
-) const
-{
-    tensor DC, DE;
-    tangents(C, Edot, f, DC, DE);
-    return DC;
-}
-
-
 void Foam::membraneLaws::viscous::tangents
 (
     const symmTensor2D& C,

@@ -121,14 +121,6 @@ public:
             response& r
         ) const;
 
-        //- Analytic dS/dC
-        virtual tensor tangent
-        (
-            const symmTensor2D& C,
-            const symmTensor2D& Edot,
-            const facePoint& f
-        ) const;
-
         //- Analytic dS/dC and dS/dEdot
         virtual void tangents
         (
