@@ -17,6 +17,7 @@ License
 
 #include "fibreOrientationModel.H"
 #include "OStringStream.H"
+#include <cmath>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -191,6 +192,8 @@ Foam::symmTensor Foam::fibreOrientationModel::realise(const symmTensor& A)
 
 const Foam::scalar Foam::fibreOrientationModel::orientationTolerance = 1e-6;
 
+const Foam::scalar Foam::fibreOrientationModel::maxGradientSteps = 1e4;
+
 
 Foam::string Foam::fibreOrientationModel::orientationDefect
 (
@@ -279,12 +282,32 @@ Foam::symmTensor Foam::fibreOrientationModel::advance
         return A;
     }
 
-    const symmTensor k1(DADt(A, L));
-    const symmTensor k2(DADt(A + (0.5*deltaT)*k1, L));
-    const symmTensor k3(DADt(A + (0.5*deltaT)*k2, L));
-    const symmTensor k4(DADt(A + deltaT*k3, L));
+    // RK4 is stable for |lambda| deltaT below 2.8: the step is split where
+    // the velocity gradient times the step exceeds 1 (the steps of today's
+    // cases do not), so that a steep gradient cannot overflow A
+    const scalar LdT = mag(L)*deltaT;
+    if (!std::isfinite(LdT) || LdT > maxGradientSteps)
+    {
+        FatalErrorInFunction
+            << "Velocity gradient |L| = " << mag(L) << " 1/s over the step "
+            << deltaT << " s: the fibre orientation would need more than "
+            << maxGradientSteps << " sub-steps; the flow has diverged"
+            << exit(FatalError);
+    }
+    const label nSub = max(label(1), label(std::ceil(LdT)));
+    const scalar dt = deltaT/nSub;
 
-    return realise(A + (deltaT/6)*(k1 + 2*k2 + 2*k3 + k4));
+    symmTensor An(A);
+    for (label sub = 0; sub < nSub; ++sub)
+    {
+        const symmTensor k1(DADt(An, L));
+        const symmTensor k2(DADt(An + (0.5*dt)*k1, L));
+        const symmTensor k3(DADt(An + (0.5*dt)*k2, L));
+        const symmTensor k4(DADt(An + dt*k3, L));
+
+        An = realise(An + (dt/6)*(k1 + 2*k2 + 2*k3 + k4));
+    }
+    return An;
 }
 
 

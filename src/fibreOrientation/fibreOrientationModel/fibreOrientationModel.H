@@ -140,6 +140,10 @@ public:
         //  negative eigenvalue [-]
         static const scalar orientationTolerance;
 
+        //- Most RK4 sub-steps of one advance (|L| deltaT): beyond it the
+        //  flow has diverged and the run stops
+        static const scalar maxGradientSteps;
+
         //- Why A is not an orientation tensor (finite, tr(A) = 1 and no
         //  eigenvalue below 0, both within tol; symmetric by storage);
         //  empty if it is one.  The one check of an initial A of every
