@@ -1032,6 +1032,12 @@ bool Foam::membraneSheet::bendingActive() const
 }
 
 
+const Foam::sheetBending& Foam::membraneSheet::bending() const
+{
+    return *bending_;
+}
+
+
 void Foam::membraneSheet::setLayerState
 (
     const scalarField& T,

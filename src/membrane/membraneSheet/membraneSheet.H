@@ -697,6 +697,9 @@ public:
             //- Is a bending model on (entry bending not none)?
             bool bendingActive() const;
 
+            //- The bending model (entry bending)
+            const sheetBending& bending() const;
+
             //- The temperature [K] and crystallinity [-] of the layers
             //  through the thickness (face-major, nLayers a face; sheetHeat)
             //  for the bending stiffness

@@ -370,6 +370,7 @@ Foam::sheetBendings::basicShellTriangle::basicShellTriangle
     }
 
     tKappa_.setSize(nTri);
+    fKappa_.setSize(nFaces, Zero);
     tKappaDot_.setSize(nTri);
     tC_.setSize(nTri);
     tEdot_.setSize(nTri);
@@ -471,6 +472,8 @@ void Foam::sheetBendings::basicShellTriangle::faceForces
         fI += wA*tI_[t];
     }
 
+    fKappa_[f] = fKappa;
+
     if (!fOwn_[f])
     {
         symmTensor2D me, mv;
@@ -551,6 +554,19 @@ void Foam::sheetBendings::basicShellTriangle::addForces
             fInt[nodes[a]] += fe[a];
         }
     }
+}
+
+
+Foam::List<Foam::symmTensor2D>
+Foam::sheetBendings::basicShellTriangle::faceCurvature
+(
+    const pointField& x
+) const
+{
+    vectorField f(x.size(), Zero);
+    scalar W = 0, P = 0;
+    addForces(x, vectorField(x.size(), Zero), f, W, P);
+    return fKappa_;
 }
 
 

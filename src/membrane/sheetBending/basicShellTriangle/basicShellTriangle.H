@@ -180,6 +180,10 @@ class basicShellTriangle
             mutable scalarField tI_;
             mutable List<symmTensor2D> tM_;
 
+        //- Work space: the curvature of every face (the area-weighted
+        //  mean of its triangles')
+            mutable List<symmTensor2D> fKappa_;
+
         //- Through-thickness layers (sheetHeat): the elastic and the
         //  viscous moment of every face over those at its mean state
             scalarField fLayerE_;
@@ -278,6 +282,9 @@ public:
             const scalar dvdx,
             const tangentFunction& Kt
         ) const;
+
+        //- The face curvatures of addForces at x (no velocity)
+        virtual List<symmTensor2D> faceCurvature(const pointField& x) const;
 
         //- The layers weight the moments: sum_k w_k M(T_k, X_k)/M(T, X),
         //  w_k = int z^2 dz of layer k over h^3/12, M the law's wave

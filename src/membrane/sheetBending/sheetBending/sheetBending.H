@@ -216,6 +216,15 @@ public:
         ) const
         {}
 
+        //- The curvature of every face [1/m] at positions x (the
+        //  sheet's C of every triangle at x set), in the face's
+        //  reference basis: the model's measure of the bending, for
+        //  its checks (Test-sheetBendingPatch); default: zero
+        virtual List<symmTensor2D> faceCurvature(const pointField& x) const
+        {
+            return List<symmTensor2D>(sheet_.aMesh_.nFaces(), Zero);
+        }
+
         //- The temperature [K] and crystallinity [-] of nLayers layers
         //  through the thickness of every face (face-major; sheetHeat);
         //  default: ignored
