@@ -216,3 +216,133 @@ integration implicit;
     assert proc.returncode == 0
     assert "needs integration explicit" not in proc.stdout
     assert "NOT CONVERGED" not in proc.stdout
+
+
+# ---------------------------------------------------------------------------
+# Large-deflection cantilever (elastica)
+# ---------------------------------------------------------------------------
+
+ALPHA = 5.0       # q L^3/D: tip rotation 40 deg, w/L 0.496 (linear: 0.625)
+
+
+def elastica_tip(alpha):
+    """Tip of the inextensible cantilever under its own weight (dead
+    load q per length, vertical), s = arc length/L, theta the slope:
+    D theta'' = q L^3 (1 - s) cos(theta), theta(0) = 0, theta'(1) = 0
+    (moment-free tip); x' = cos(theta), z' = sin(theta).  Solved by
+    scipy's collocation (solve_bvp, tolerance 1e-10); returns the tip
+    (x/L, z/L) and its slope."""
+    from scipy.integrate import solve_bvp
+    s = np.linspace(0, 1, 201)
+
+    def f(s, y):
+        return np.vstack([y[1], alpha * (1 - s) * np.cos(y[0]),
+                          np.cos(y[0]), np.sin(y[0])])
+
+    def bc(ya, yb):
+        return np.array([ya[0], yb[1], ya[2], ya[3]])
+
+    y0 = np.zeros((4, s.size))
+    y0[2] = s
+    sol = solve_bvp(f, bc, s, y0, tol=1e-10, max_nodes=100000)
+    assert sol.status == 0, sol.message
+    return sol.y[2, -1], sol.y[3, -1], sol.y[0, -1]
+
+
+def tip_position(case, time):
+    """Mean position of the two tip nodes (reference x = L) of the strip
+    at a written time, and their reference position."""
+    from formflow.foamcase import read_list
+    pts = np.asarray(read_list(case / time / "polyMesh" / "points"))
+    ref = np.asarray(read_list(case / "constant" / "polyMesh" / "points"))
+    tip = (ref[:, 2] > 0.5 * CT) & (ref[:, 0] > CL * (1 - 1e-9))
+    assert tip.sum() == 2
+    return pts[tip].mean(axis=0), ref[tip].mean(axis=0)
+
+
+def test_elastica_reference():
+    """The collocation solution: its small-load limit is q L^4/(8 D)
+    (alpha 0.01: within 1e-5 of alpha/8, the O(alpha^3) geometric term),
+    and it does not depend on the collocation grid."""
+    x, z, _ = elastica_tip(0.01)
+    assert z == pytest.approx(-0.01 / 8, rel=1e-5)
+    x, z, th = elastica_tip(ALPHA)
+    print("elastica alpha", ALPHA, "tip", x, z, "slope", th)
+    assert -0.5 < z < -0.49 and 0.84 < x < 0.85
+
+
+def test_cantilever_elastica(tmp_path, foam_env):
+    """Large deflection of the strip of test_cantilever_own_weight (20
+    faces, plane strain, one face wide) under q L^3/D = 5 (g = 138.9
+    m/s2): the tip's deflection and its horizontal draw-in (x/L - 1)
+    against the inextensible elastica (elastica_tip) within 2 % (issue
+    18).  The membrane strain is q L/(4 G t) = 4e-5 (inextensible to
+    that); the moment of the neo-Hookean sheet is linear in the
+    curvature at that strain (D = 4 G t^3/12).  At rest: the explicit
+    test's criterion, kinetic energy below 1e-6 of the strain energy."""
+    D = rigidity(CT)
+    g = ALPHA * D / (RHO * CT * CL**3)
+    omega1 = 1.875**2 * np.sqrt(D / (RHO * CT)) / CL**2
+    case = rect_case(tmp_path / "elastica", 20, 1, CL, CB, CT, f"""
+clampedPatches (left);
+gravity (0 0 -{g});
+pressure constant 0;
+planeStrainDirection (0 1 0);
+damping {2 * omega1};
+bending basicShellTriangle;
+""", endTime=0.35)
+    log, mon = run(foam_env, case)
+    assert mon["kineticEnergy"][-1] < 1e-6 * mon["internalEnergy"][-1]
+    xt, zt, _ = elastica_tip(ALPHA)
+    p, p0 = tip_position(case, "0.35")
+    ez = (p[2] - p0[2]) / (zt * CL) - 1
+    ex = (p[0] - p0[0]) / ((xt - 1) * CL) - 1
+    print("elastica: tip", (p - p0) / CL, "reference", xt - 1, zt,
+          "errors deflection", ez, "draw-in", ex)
+    assert abs(ez) < 0.02
+    assert abs(ex) < 0.02
+
+
+# ---------------------------------------------------------------------------
+# Viscous melt strip under gravity
+# ---------------------------------------------------------------------------
+
+def test_viscous_cantilever_tip_velocity(tmp_path, foam_env):
+    """The strip of test_cantilever_own_weight as a Newtonian melt
+    (sheetModel viscous, eta = 1e6 Pa s, thickness incompressible) under
+    its own weight, quasiStatic (no inertia: creeping flow).  By the
+    elastic-viscous correspondence (E -> 3 eta, incompressible; plane
+    strain D = E t^3/(12 (1 - nu^2)) -> D_eta = eta t^3/3) the tip sinks
+    at q L^4/(8 D_eta); backward Euler of the first-order (creeping)
+    system moves it by exactly that velocity times the step, so the tip
+    displacement after 5 steps of 0.01 s over 0.05 s is that velocity,
+    within 2 % at 20 faces (the elastic test's band; the discretisation
+    is the elastic cantilever's, +0.49 % there).  w/L = 0.0023 at the end:
+    the geometric nonlinearity is below 1e-5."""
+    eta, g = 1e6, 0.1
+    case = rect_case(tmp_path / "viscous", 20, 1, CL, CB, CT, f"""
+clampedPatches (left);
+gravity (0 0 -{g});
+pressure constant 0;
+planeStrainDirection (0 1 0);
+sheetModel viscous;
+thickness incompressible;
+wrinkling false;
+bending basicShellTriangle;
+integration quasiStatic;
+quasiStaticCoeffs {{ deltaT 0.01; maxDeltaT 0.01; }}
+""", endTime=0.05, monitor=1)
+    (case / "constant" / "materialProperties").write_text(
+        (case / "constant" / "materialProperties").read_text().split(
+            "hyperelastic")[0]
+        + "viscosity { model Newtonian; NewtonianCoeffs { eta %g; } }\n"
+        % eta)
+    log, mon = run(foam_env, case)
+    assert "Newtonian" in log
+    v_ref = RHO * g * CT * CL**4 / (8 * eta * CT**3 / 3)
+    p, p0 = tip_position(case, "0.05")
+    v = -(p[2] - p0[2]) / 0.05
+    err = v / v_ref - 1
+    print("viscous cantilever: tip velocity", v, "reference", v_ref,
+          "error", err)
+    assert abs(err) < 0.02
