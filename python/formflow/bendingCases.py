@@ -154,19 +154,19 @@ def navier_centre(p, a, D, terms=199):
     return 16 * p * a**4 / (np.pi**6 * D) * s.sum()
 
 
-def plate(env, tmp_path, n, edges, endTime=0.02, bending=True):
+def plate(env, tmp_path, n, edges, endTime=0.02, bending=True, extra=""):
     D = rigidity(PT)
     p = 1e-3 * PT * D / PA**4        # w/t ~ 4e-3 (simply supported)
     omega = 2 * np.pi**2 / PA**2 * np.sqrt(D / (RHO * PT))
-    extra = ("bending basicShellTriangle;\n"
-             f"basicShellTriangleCoeffs {{ clampedEdges {edges}; }}\n"
-             if bending else "")
+    bendingEntries = ("bending basicShellTriangle;\n"
+                      f"basicShellTriangleCoeffs {{ clampedEdges {edges}; }}\n"
+                      if bending else "")
     case = rect_case(tmp_path / ("plate%d%s" % (n, edges)), n, n, PA, PA, PT,
                      f"""
 clampedPatches (left right front rear);
 gravity (0 0 0);
 pressure constant {p};
 damping {2 * omega};
-""" + extra, endTime=endTime)
+""" + bendingEntries + extra, endTime=endTime)
     log, mon = run(env, case)
     return p, D, log, mon
