@@ -18,7 +18,12 @@ energy below 1e-6 of the strain energy):
 - observed order on three meshes (slow tier);
 - bending none is the membrane, bit for bit;
 - the inflation of the tutorial inflationVerification with bending on
-  (a/t = 50): pole heights within the band of the membrane test (slow).
+  (a/t = 50): pole heights within the band of the membrane test (slow);
+- the large-deflection cantilever under its own weight (q L^3/D = 5)
+  against the elastica solved by scipy's solve_bvp, and its order (slow);
+- the viscous (Newtonian melt) strip: the tip velocity of creeping flow
+  against q L^4/(8 D_eta), D_eta = eta t^3/3 (elastic-viscous
+  correspondence).
 
 Small deflections (w/t < 0.01 for the plates, w/L = 0.0045 for the strip)
 keep the membrane action and the geometric nonlinearity below 1e-4 of
@@ -271,19 +276,16 @@ def test_elastica_reference():
     assert -0.5 < z < -0.49 and 0.84 < x < 0.85
 
 
-def test_cantilever_elastica(tmp_path, foam_env):
-    """Large deflection of the strip of test_cantilever_own_weight (20
-    faces, plane strain, one face wide) under q L^3/D = 5 (g = 138.9
-    m/s2): the tip's deflection and its horizontal draw-in (x/L - 1)
-    against the inextensible elastica (elastica_tip) within 2 % (issue
-    18).  The membrane strain is q L/(4 G t) = 4e-5 (inextensible to
-    that); the moment of the neo-Hookean sheet is linear in the
-    curvature at that strain (D = 4 G t^3/12).  At rest: the explicit
-    test's criterion, kinetic energy below 1e-6 of the strain energy."""
+def elastica_errors(env, tmp_path, nx):
+    """The strip of test_cantilever_own_weight (nx faces, plane strain,
+    one face wide) under q L^3/D = ALPHA (g = 138.9 m/s2), explicit with
+    the damping 2 omega_1 to rest: the relative errors of the tip's
+    deflection and of its horizontal draw-in (x/L - 1) against the
+    inextensible elastica (elastica_tip)."""
     D = rigidity(CT)
     g = ALPHA * D / (RHO * CT * CL**3)
     omega1 = 1.875**2 * np.sqrt(D / (RHO * CT)) / CL**2
-    case = rect_case(tmp_path / "elastica", 20, 1, CL, CB, CT, f"""
+    case = rect_case(tmp_path / ("elastica%d" % nx), nx, 1, CL, CB, CT, f"""
 clampedPatches (left);
 gravity (0 0 -{g});
 pressure constant 0;
@@ -291,16 +293,41 @@ planeStrainDirection (0 1 0);
 damping {2 * omega1};
 bending basicShellTriangle;
 """, endTime=0.35)
-    log, mon = run(foam_env, case)
+    log, mon = run(env, case)
     assert mon["kineticEnergy"][-1] < 1e-6 * mon["internalEnergy"][-1]
     xt, zt, _ = elastica_tip(ALPHA)
     p, p0 = tip_position(case, "0.35")
     ez = (p[2] - p0[2]) / (zt * CL) - 1
     ex = (p[0] - p0[0]) / ((xt - 1) * CL) - 1
-    print("elastica: tip", (p - p0) / CL, "reference", xt - 1, zt,
-          "errors deflection", ez, "draw-in", ex)
+    print("elastica %d faces: tip" % nx, (p - p0) / CL, "reference",
+          xt - 1, zt, "errors deflection", ez, "draw-in", ex)
+    return ez, ex
+
+
+def test_cantilever_elastica(tmp_path, foam_env):
+    """Large deflection (q L^3/D = 5, tip rotation 40 deg) at the default
+    mesh, 20 faces: the tip's deflection and draw-in against the elastica
+    within 2 % (issue 18; measured +0.40 % and +0.51 %).  The membrane
+    strain is q L/(4 G t) = 4e-5 (inextensible to that); the moment of
+    the neo-Hookean sheet is linear in the curvature at that strain (D =
+    4 G t^3/12).  At rest: the explicit test's criterion, kinetic energy
+    below 1e-6 of the strain energy (measured 3e-18)."""
+    ez, ex = elastica_errors(foam_env, tmp_path, 20)
     assert abs(ez) < 0.02
     assert abs(ex) < 0.02
+
+
+@pytest.mark.slow
+def test_elastica_order(tmp_path, foam_env):
+    """10, 20, 40 faces: second order (measured deflection +1.49 %,
+    +0.40 %, +0.106 %: orders 1.91, 1.91; draw-in +2.04 %, +0.51 %,
+    +0.133 %: 1.99, 1.95); band 1.7 to 2.3, the finest within 0.3 %."""
+    errs = np.array([elastica_errors(foam_env, tmp_path, n)
+                     for n in (10, 20, 40)])
+    orders = np.log2(errs[:-1] / errs[1:])
+    print("elastica errors", errs, "orders", orders)
+    assert np.all(np.abs(errs[-1]) < 0.003)
+    assert np.all((1.7 < orders) & (orders < 2.3))
 
 
 # ---------------------------------------------------------------------------
