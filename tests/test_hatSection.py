@@ -244,9 +244,17 @@ def test_coarse_chain(tmp_path, foam_env):
     # equation (fill 0.9840, max X 0.149, mean X 0.011, peak force
     # 4.45e6 N, flow 4.3 mm to 2.4 mm short of the cavity ends); with the
     # incompressible interface air, air stayed under the upper tool and
-    # gave 0.9744, 5.68e6 N and 6.7 mm of flow to the vents
+    # gave 0.9744, 5.68e6 N and 6.7 mm of flow to the vents.  The forming
+    # with bending and no damping (issue 18, 17 Dec 2026): fill 0.9931,
+    # max X 0.109, mean X 0.0018, peak force 3.22e6 N, flow 7.2 mm to
+    # 0.75 mm short of the ends (the damped membrane of the same code:
+    # 0.9849, 0.149, 0.0113, 4.32e6 N, 4.5 mm): the stiff sheet bridges
+    # the lower tool's corners in the drop, 94 of 134 faces keep their
+    # bottom above 470 K (none of the membrane's), the hotter melt flows
+    # further at a lower force
     assert 0.975 < r["fillFraction"] < 0.995
-    # the paper: X <= 0.15; measured 0.149 at the crown's lower surface
+    # the paper: X <= 0.15; measured 0.109 (membrane 0.149 at the
+    # crown's lower surface)
     assert 0.08 < r["maxX"] < 0.2 and r["meanX"] < 0.05
     for side in ("Left", "Right"):
         assert 3.0 < r["flowLength%s_mm" % side] < 13.0
@@ -258,7 +266,7 @@ def test_coarse_chain(tmp_path, foam_env):
     assert r["sheetTlowerSurface_K"][1] < r["sheetTcore_K"][1] - 20
     assert r["meltTsurfaceEnd_K"] < r["meltTcoreEnd_K"] - 20
     assert T_TOOL < r["meltTminEnd_K"] and r["meltTmaxEnd_K"] < T_BLANK
-    assert 4.0e6 < r["peakForce_N"] < 8.0e6
+    assert 2.5e6 < r["peakForce_N"] < 8.0e6
     assert abs(r["meltMassChange"]) < 1e-3
 
 

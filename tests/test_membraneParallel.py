@@ -238,9 +238,14 @@ def test_parallel_implicit_inflation(tmp_path, foam_env):
 def test_parallel_hat_forming(tmp_path, foam_env):
     """The coarse hat forming (implicit, activeSet contact, heat with
     in-plane conduction and crystallisation, fibres, mass scaling) to 1 s
-    (the blank sagging onto the lower tool): serial and 2 ranks to 1e-8."""
+    (the blank sagging onto the lower tool): serial and 2 ranks to 1e-8.
+    The damped membrane of before issue 18: the tutorial's bending runs
+    serial only (test_parallel_explicit_inflation checks the stop)."""
     serial = tmp_path / "forming"
     shutil.copytree(HAT, serial)
+    props = serial / "constant" / "membraneProperties"
+    set_entry(props, "bending", "none")
+    set_entry(props, "damping", 5)
     cd = serial / "system" / "controlDict"
     set_entry(cd, "endTime", 1)
     set_entry(cd, "writeInterval", 0.5)

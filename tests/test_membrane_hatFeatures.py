@@ -325,7 +325,8 @@ def test_hat_forming_tutorial(tmp_path, foam_env):
     the blank lies on the lower tool, the upper tool at d = 0.25 mm, the
     blank ends about 10 mm short of the cavity ends (the flow length of
     hatGeometry), sheet material conserved (EOS thickness), the bottom
-    cooled more than the top, the core still hot, quasi-static press."""
+    cooled more than the top, the core still hot, quasi-static press;
+    with bending and no damping (issue 18), no folded face."""
     import shutil
     import subprocess
     case = tmp_path / "forming"
@@ -346,35 +347,45 @@ def test_hat_forming_tutorial(tmp_path, foam_env):
     for t in ["6", "7", "8"]:
         assert (case / "postProcessing" / "sheet" / t / "sheet.vtk").exists()
     assert (case / "0" / "h").exists()
-    # measured (README): all nodes on the lower tool, 13 % on the upper
-    # tool (the walls) at d = 0.25 mm
-    assert r["nodes on the lower tool"] > 0.95
+    # measured (README, bending, no damping): 88 % of the nodes on the
+    # lower tool (the damped membrane: all), 64 % on the upper tool at
+    # d = 0.25 mm (membrane 13 %, the walls): the 4 mm sheet bridges the
+    # lower tool's concave corners in the drop and the press pushes it in
+    assert r["nodes on the lower tool"] > 0.8
     assert r["nodes on the upper tool"] > 0.1
     assert r["folded faces (n_z < 0)"] == 0
     # no node deeper than 1 % of h into the offset surfaces
     clear = r["min clearance to the lower / upper offset surface [mm]"]
     assert min(clear) > -0.04
-    # blank ends: 6.6 mm short of the cavity ends (the design's 10 mm
-    # less the stretch of the drape)
+    # blank ends: 7.9 mm short of the cavity ends (the design's 10 mm
+    # less the stretch of the drape; the damped membrane 6.7 mm)
     xe = r["cavity end x [mm]"]
     ends = r["blank ends x [mm]"]
     assert xe - ends[1] == pytest.approx(6.9, abs=1.5)
     assert -ends[0] == pytest.approx(ends[1], abs=0.5)
-    # thickness 3.80 to 3.97 mm: moderate forming (the paper)
+    # thickness 3.77 to 4.04 mm: moderate forming (the paper); the
+    # bending sheet thickens by up to 1 % at the wall feet and crown
+    # edges (x = +-99 and +-54 mm), pressed in from its bridge (the
+    # damped membrane 3.81 to 3.97 mm)
     hmin, hmax = r["h min, max [mm]"]
-    assert 3.6 < hmin < hmax < 4.0
-    # heat: the bottom (about 6 s on the lower tool) cooled towards the
-    # tool, colder everywhere than the top (free but in the last
-    # 0.05 s) and the core, which stay hot
+    assert 3.6 < hmin < hmax < 4.1
+    # heat: the bottom of the faces long on the lower tool cooled
+    # towards it (measured min 449.8 K), colder than the top and the
+    # core; the faces that bridged the corners until the press keep a
+    # hot bottom (max 542.5 K; the damped membrane, all on the tool from
+    # 6 s: 446.7 to 457.6 K); the top touched by the upper tool from
+    # about 7.5 s (min 495.5 K)
     Tb, Tt, Tc = (r["T bottom (-n, lower tool) min, max [K]"],
                   r["T top (+n, upper tool) min, max [K]"],
                   r["T core min, max [K]"])
-    assert 423.15 < Tb[0] and Tb[1] < 470
-    assert Tb[1] < Tt[0] and Tb[1] < Tc[0]
-    assert max(Tt[1], Tc[1]) <= 560.45 + 1e-6
-    assert Tc[0] > 520 and Tt[0] > 500
+    assert 423.15 < Tb[0] < 470
+    assert Tb[0] < Tt[0] and Tb[0] < Tc[0]
+    assert max(Tb[1], Tt[1], Tc[1]) <= 560.45 + 1e-6
+    assert Tc[0] > 520 and Tt[0] > 480
     # the paper: X <= 0.15 through forming
     assert 0 <= r["X mean max [-]"] < 0.15
-    # quasi-static: the damped drape and the press
-    assert r["max kinetic energy / max external work"] < 0.1
+    # the undamped drop is dynamic (measured max K/W_ext 0.61 of the
+    # mass-scaled sheet; the damped membrane's quasi-static drape 0.033),
+    # the press quasi-static (measured 0.0038)
+    assert 0.3 < r["max kinetic energy / max external work"] < 0.9
     assert r["press 6-8 s: max K / dissipated"] < 0.05
