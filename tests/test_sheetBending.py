@@ -334,9 +334,20 @@ def test_elastica_order(tmp_path, foam_env):
 # Viscous melt strip under gravity
 # ---------------------------------------------------------------------------
 
-def test_viscous_cantilever_tip_velocity(tmp_path, foam_env):
-    """The strip of test_cantilever_own_weight as a Newtonian melt
-    (sheetModel viscous, eta = 1e6 Pa s, thickness incompressible) under
+VISCOSITY = {
+    "Newtonian": "viscosity { model Newtonian; NewtonianCoeffs { eta 1e6; } }",
+    # at the plateau: eta0 gammaDot/tauStar < 1e-6 at the strip's rates
+    # (below 1e-3 1/s), (1e-6)^0.7 = 6e-5 off eta0
+    "Cross": "viscosity { model Cross; CrossCoeffs { eta0 1e6; "
+             "tauStar 1e9; n 0.3; } }",
+}
+
+
+@pytest.mark.parametrize("law", ["Newtonian", "Cross"])
+def test_viscous_cantilever_tip_velocity(tmp_path, foam_env, law):
+    """The strip of test_cantilever_own_weight as a Newtonian melt, or a
+    Cross melt at its plateau (sheetModel viscous, eta = 1e6 Pa s,
+    thickness incompressible) under
     its own weight, quasiStatic (no inertia: creeping flow).  By the
     elastic-viscous correspondence (E -> 3 eta, incompressible; plane
     strain D = E t^3/(12 (1 - nu^2)) -> D_eta = eta t^3/3) the tip sinks
@@ -344,9 +355,10 @@ def test_viscous_cantilever_tip_velocity(tmp_path, foam_env):
     system moves it by exactly that velocity times the step, so the tip
     displacement after 5 steps of 0.01 s over 0.05 s is that velocity,
     within 2 % at 20 faces (the elastic test's band; the discretisation
-    is the elastic cantilever's, +0.49 % there).  w/L = 0.0023 at the end:
-    the geometric nonlinearity is below 1e-5."""
-    eta, g = 1e6, 0.1
+    is the elastic cantilever's, +0.49 % there; measured +0.487 % for
+    both laws).  w/L = 0.0023 at the end: the geometric nonlinearity is
+    below 1e-5."""
+    eta, g = 1e6, 0.1          # eta0 of both laws
     case = rect_case(tmp_path / "viscous", 20, 1, CL, CB, CT, f"""
 clampedPatches (left);
 gravity (0 0 -{g});
@@ -362,10 +374,9 @@ quasiStaticCoeffs {{ deltaT 0.01; maxDeltaT 0.01; }}
     (case / "constant" / "materialProperties").write_text(
         (case / "constant" / "materialProperties").read_text().split(
             "hyperelastic")[0]
-        + "viscosity { model Newtonian; NewtonianCoeffs { eta %g; } }\n"
-        % eta)
+        + VISCOSITY[law] + "\n")
     log, mon = run(foam_env, case)
-    assert "Newtonian" in log
+    assert "Selecting viscosity model %s\n" % law in log
     v_ref = RHO * g * CT * CL**4 / (8 * eta * CT**3 / 3)
     p, p0 = tip_position(case, "0.05")
     v = -(p[2] - p0[2]) / 0.05
