@@ -18,7 +18,12 @@ energy below 1e-6 of the strain energy):
 - observed order on three meshes (slow tier);
 - bending none is the membrane, bit for bit;
 - the inflation of the tutorial inflationVerification with bending on
-  (a/t = 50): pole heights within the band of the membrane test (slow).
+  (a/t = 50): pole heights within the band of the membrane test (slow);
+- the large-deflection cantilever under its own weight (q L^3/D = 5)
+  against the elastica solved by scipy's solve_bvp, and its order (slow);
+- the viscous (Newtonian melt) strip: the tip velocity of creeping flow
+  against q L^4/(8 D_eta), D_eta = eta t^3/3 (elastic-viscous
+  correspondence).
 
 Small deflections (w/t < 0.01 for the plates, w/L = 0.0045 for the strip)
 keep the membrane action and the geometric nonlinearity below 1e-4 of
@@ -216,3 +221,166 @@ integration implicit;
     assert proc.returncode == 0
     assert "needs integration explicit" not in proc.stdout
     assert "NOT CONVERGED" not in proc.stdout
+
+
+# ---------------------------------------------------------------------------
+# Large-deflection cantilever (elastica)
+# ---------------------------------------------------------------------------
+
+ALPHA = 5.0       # q L^3/D: tip rotation 40 deg, w/L 0.496 (linear: 0.625)
+
+
+def elastica_tip(alpha):
+    """Tip of the inextensible cantilever under its own weight (dead
+    load q per length, vertical), s = arc length/L, theta the slope:
+    D theta'' = q L^3 (1 - s) cos(theta), theta(0) = 0, theta'(1) = 0
+    (moment-free tip); x' = cos(theta), z' = sin(theta).  Solved by
+    scipy's collocation (solve_bvp, tolerance 1e-10); returns the tip
+    (x/L, z/L) and its slope."""
+    from scipy.integrate import solve_bvp
+    s = np.linspace(0, 1, 201)
+
+    def f(s, y):
+        return np.vstack([y[1], alpha * (1 - s) * np.cos(y[0]),
+                          np.cos(y[0]), np.sin(y[0])])
+
+    def bc(ya, yb):
+        return np.array([ya[0], yb[1], ya[2], ya[3]])
+
+    y0 = np.zeros((4, s.size))
+    y0[2] = s
+    sol = solve_bvp(f, bc, s, y0, tol=1e-10, max_nodes=100000)
+    assert sol.status == 0, sol.message
+    return sol.y[2, -1], sol.y[3, -1], sol.y[0, -1]
+
+
+def tip_position(case, time):
+    """Mean position of the two tip nodes (reference x = L) of the strip
+    at a written time, and their reference position."""
+    from formflow.foamcase import read_list
+    pts = np.asarray(read_list(case / time / "polyMesh" / "points"))
+    ref = np.asarray(read_list(case / "constant" / "polyMesh" / "points"))
+    tip = (ref[:, 2] > 0.5 * CT) & (ref[:, 0] > CL * (1 - 1e-9))
+    assert tip.sum() == 2
+    return pts[tip].mean(axis=0), ref[tip].mean(axis=0)
+
+
+def test_elastica_reference():
+    """The collocation solution: its small-load limit is q L^4/(8 D)
+    (alpha 0.01: within 1e-5 of alpha/8, the O(alpha^3) geometric term),
+    and it does not depend on the collocation grid."""
+    x, z, _ = elastica_tip(0.01)
+    assert z == pytest.approx(-0.01 / 8, rel=1e-5)
+    x, z, th = elastica_tip(ALPHA)
+    print("elastica alpha", ALPHA, "tip", x, z, "slope", th)
+    assert -0.5 < z < -0.49 and 0.84 < x < 0.85
+
+
+def elastica_errors(env, tmp_path, nx):
+    """The strip of test_cantilever_own_weight (nx faces, plane strain,
+    one face wide) under q L^3/D = ALPHA (g = 138.9 m/s2), explicit with
+    the damping 2 omega_1 to rest: the relative errors of the tip's
+    deflection and of its horizontal draw-in (x/L - 1) against the
+    inextensible elastica (elastica_tip)."""
+    D = rigidity(CT)
+    g = ALPHA * D / (RHO * CT * CL**3)
+    omega1 = 1.875**2 * np.sqrt(D / (RHO * CT)) / CL**2
+    case = rect_case(tmp_path / ("elastica%d" % nx), nx, 1, CL, CB, CT, f"""
+clampedPatches (left);
+gravity (0 0 -{g});
+pressure constant 0;
+planeStrainDirection (0 1 0);
+damping {2 * omega1};
+bending basicShellTriangle;
+""", endTime=0.35)
+    log, mon = run(env, case)
+    assert mon["kineticEnergy"][-1] < 1e-6 * mon["internalEnergy"][-1]
+    xt, zt, _ = elastica_tip(ALPHA)
+    p, p0 = tip_position(case, "0.35")
+    ez = (p[2] - p0[2]) / (zt * CL) - 1
+    ex = (p[0] - p0[0]) / ((xt - 1) * CL) - 1
+    print("elastica %d faces: tip" % nx, (p - p0) / CL, "reference",
+          xt - 1, zt, "errors deflection", ez, "draw-in", ex)
+    return ez, ex
+
+
+def test_cantilever_elastica(tmp_path, foam_env):
+    """Large deflection (q L^3/D = 5, tip rotation 40 deg) at the default
+    mesh, 20 faces: the tip's deflection and draw-in against the elastica
+    within 2 % (issue 18; measured +0.40 % and +0.51 %).  The membrane
+    strain is q L/(4 G t) = 4e-5 (inextensible to that); the moment of
+    the neo-Hookean sheet is linear in the curvature at that strain (D =
+    4 G t^3/12).  At rest: the explicit test's criterion, kinetic energy
+    below 1e-6 of the strain energy (measured 3e-18)."""
+    ez, ex = elastica_errors(foam_env, tmp_path, 20)
+    assert abs(ez) < 0.02
+    assert abs(ex) < 0.02
+
+
+@pytest.mark.slow
+def test_elastica_order(tmp_path, foam_env):
+    """10, 20, 40 faces: second order (measured deflection +1.49 %,
+    +0.40 %, +0.106 %: orders 1.91, 1.91; draw-in +2.04 %, +0.51 %,
+    +0.133 %: 1.99, 1.95); band 1.7 to 2.3, the finest within 0.3 %."""
+    errs = np.array([elastica_errors(foam_env, tmp_path, n)
+                     for n in (10, 20, 40)])
+    orders = np.log2(errs[:-1] / errs[1:])
+    print("elastica errors", errs, "orders", orders)
+    assert np.all(np.abs(errs[-1]) < 0.003)
+    assert np.all((1.7 < orders) & (orders < 2.3))
+
+
+# ---------------------------------------------------------------------------
+# Viscous melt strip under gravity
+# ---------------------------------------------------------------------------
+
+VISCOSITY = {
+    "Newtonian": "viscosity { model Newtonian; NewtonianCoeffs { eta 1e6; } }",
+    # at the plateau: eta0 gammaDot/tauStar < 1e-6 at the strip's rates
+    # (below 1e-3 1/s), (1e-6)^0.7 = 6e-5 off eta0
+    "Cross": "viscosity { model Cross; CrossCoeffs { eta0 1e6; "
+             "tauStar 1e9; n 0.3; } }",
+}
+
+
+@pytest.mark.parametrize("law", ["Newtonian", "Cross"])
+def test_viscous_cantilever_tip_velocity(tmp_path, foam_env, law):
+    """The strip of test_cantilever_own_weight as a Newtonian melt, or a
+    Cross melt at its plateau (sheetModel viscous, eta = 1e6 Pa s,
+    thickness incompressible) under
+    its own weight, quasiStatic (no inertia: creeping flow).  By the
+    elastic-viscous correspondence (E -> 3 eta, incompressible; plane
+    strain D = E t^3/(12 (1 - nu^2)) -> D_eta = eta t^3/3) the tip sinks
+    at q L^4/(8 D_eta); backward Euler of the first-order (creeping)
+    system moves it by exactly that velocity times the step, so the tip
+    displacement after 5 steps of 0.01 s over 0.05 s is that velocity,
+    within 2 % at 20 faces (the elastic test's band; the discretisation
+    is the elastic cantilever's, +0.49 % there; measured +0.487 % for
+    both laws).  w/L = 0.0023 at the end: the geometric nonlinearity is
+    below 1e-5."""
+    eta, g = 1e6, 0.1          # eta0 of both laws
+    case = rect_case(tmp_path / "viscous", 20, 1, CL, CB, CT, f"""
+clampedPatches (left);
+gravity (0 0 -{g});
+pressure constant 0;
+planeStrainDirection (0 1 0);
+sheetModel viscous;
+thickness incompressible;
+wrinkling false;
+bending basicShellTriangle;
+integration quasiStatic;
+quasiStaticCoeffs {{ deltaT 0.01; maxDeltaT 0.01; }}
+""", endTime=0.05, monitor=1)
+    (case / "constant" / "materialProperties").write_text(
+        (case / "constant" / "materialProperties").read_text().split(
+            "hyperelastic")[0]
+        + VISCOSITY[law] + "\n")
+    log, mon = run(foam_env, case)
+    assert "Selecting viscosity model %s\n" % law in log
+    v_ref = RHO * g * CT * CL**4 / (8 * eta * CT**3 / 3)
+    p, p0 = tip_position(case, "0.05")
+    v = -(p[2] - p0[2]) / 0.05
+    err = v / v_ref - 1
+    print("viscous cantilever: tip velocity", v, "reference", v_ref,
+          "error", err)
+    assert abs(err) < 0.02
