@@ -82,6 +82,7 @@ Foam::sheetIntegrators::newmark::newmark
     tangentDeltaT_(-1),
     tangentDiagMax_(0),
     tangentAge_(0),
+    pattern_(),
     aLastTime_(-GREAT)
 {
     Info<< "    " << coeffsName_ << endl;
@@ -474,18 +475,61 @@ bool Foam::sheetIntegrators::newmark::advance
             reduce(reuseTangent, andOp<bool>());
         }
 
-        spMat K;
+        // The tangent: serial runs fill it in place on the fixed pattern
+        // of the sheet's node graph (sheetTangentPattern; the first
+        // assembly on a mesh records the graph from the triplets), parallel
+        // ones gather the triplets of the processors on the master
+        spMat Kgathered;
+        const spMat* Kp = nullptr;
         scalar diagMax = 0;
         if (reuseTangent)
         {
-            K = tangent_;
+            Kp = &tangent_;
             diagMax = tangentDiagMax_;
             ++tangentAge_;
         }
         else
         {
-            // The tangent on the dofs
-            triplets.clear();
+            const bool fill =
+                !sheetNodes::parallel() && pattern_.hasGraph(sheet.triangles());
+            const bool recording = !sheetNodes::parallel() && !fill;
+            if (fill)
+            {
+                pattern_.setDofs(dof0, nFree, nDof);
+            }
+            else
+            {
+                triplets.clear();
+                if (recording)
+                {
+                    pattern_.startRecording();
+                }
+            }
+            bool outsidePattern = false;
+
+            // The entries (row k of node a, column l of node b)
+            auto addBlock =
+                [&](const label a, const label b, const label k, const label l,
+                    const scalar value)
+                {
+                    if (fill)
+                    {
+                        scalar* Kab = pattern_.block(b, a);
+                        if (Kab)
+                        {
+                            Kab[k + l*pattern_.columnStride(b)] += value;
+                        }
+                        else
+                        {
+                            outsidePattern = true;
+                        }
+                    }
+                    else
+                    {
+                        triplets.emplace_back(dof0[a] + k, dof0[b] + l, value);
+                    }
+                };
+
             const scalar mFactor =
                 inertia_ ? (dadx + c*gamma_/(beta_*dt)) : 0;
             // (the nodal blocks from the counted copy of a node)
@@ -494,10 +538,7 @@ bool Foam::sheetIntegrators::newmark::advance
                 if (dof0[i] < 0 || !nodes.counted(i)) continue;
                 for (label k = 0; k < nFree[i]; ++k)
                 {
-                    triplets.emplace_back
-                    (
-                        dof0[i] + k, dof0[i] + k, mFactor*m[i]
-                    );
+                    addBlock(i, i, k, k, mFactor*m[i]);
                 }
             }
             // The contact forces that depend on the nodes' reactions
@@ -522,6 +563,10 @@ bool Foam::sheetIntegrators::newmark::advance
                 dvdx,
                 [&](const labelUList& tp, const scalarSquareMatrix& Ke)
                 {
+                    if (recording)
+                    {
+                        pattern_.record(tp);
+                    }
                     forAll(tp, a)
                     {
                         const label da = dof0[tp[a]];
@@ -540,14 +585,35 @@ bool Foam::sheetIntegrators::newmark::advance
                             }
                             const FixedList<vector, 3>& ba = nodeBasis[tp[a]];
                             const FixedList<vector, 3>& bb = nodeBasis[tp[b]];
-                            for (label k = 0; k < nFree[tp[a]]; ++k)
+                            const label na = nFree[tp[a]];
+                            const label nb = nFree[tp[b]];
+                            scalar* Kfill =
+                                fill ? pattern_.block(tp[b], tp[a]) : nullptr;
+                            const label sb =
+                                fill ? pattern_.columnStride(tp[b]) : 0;
+                            if (fill && !Kfill)
+                            {
+                                outsidePattern = true;
+                                continue;
+                            }
+                            for (label k = 0; k < na; ++k)
                             {
                                 const vector Kb = Kab.T() & ba[k];
-                                for (label l = 0; l < nFree[tp[b]]; ++l)
+                                for (label l = 0; l < nb; ++l)
                                 {
                                     const scalar kkl = Kb & bb[l];
                                     // row k of a, column l of b
-                                    triplets.emplace_back(da + k, db + l, kkl);
+                                    if (fill)
+                                    {
+                                        Kfill[k + l*sb] += kkl;
+                                    }
+                                    else
+                                    {
+                                        triplets.emplace_back
+                                        (
+                                            da + k, db + l, kkl
+                                        );
+                                    }
                                     if (a == b && k == l)
                                     {
                                         diagMax = max(diagMax, mag(kkl));
@@ -557,14 +623,14 @@ bool Foam::sheetIntegrators::newmark::advance
                             if (coupled[tp[a]])
                             {
                                 const vector Kn = Kab.T() & cn[tp[a]];
-                                for (label l = 0; l < nFree[tp[b]]; ++l)
+                                for (label l = 0; l < nb; ++l)
                                 {
                                     const scalar knl = Kn & bb[l];
-                                    for (label k = 0; k < nFree[tp[a]]; ++k)
+                                    for (label k = 0; k < na; ++k)
                                     {
-                                        triplets.emplace_back
+                                        addBlock
                                         (
-                                            da + k, db + l,
+                                            tp[a], tp[b], k, l,
                                             (ba[k] & cw[tp[a]])*knl
                                         );
                                     }
@@ -580,6 +646,13 @@ bool Foam::sheetIntegrators::newmark::advance
                 tangentOk = false;
             }
             FatalError.throwExceptions(throwing);
+            if (outsidePattern)
+            {
+                FatalErrorInFunction
+                    << "an element block outside the tangent's pattern (the"
+                    << " node graph of the sheet's elements)"
+                    << abort(FatalError);
+            }
             if (sheetNodes::parallel())
             {
                 reduce(tangentOk, andOp<bool>());
@@ -607,12 +680,19 @@ bool Foam::sheetIntegrators::newmark::advance
                 if (iter == 1)
                 {
                     scalarField diag(nDof, 0);
-                    for (const auto& tr : triplets)
+                    if (fill)
                     {
-                        const label row = tr.row();
-                        if (row == tr.col())
+                        pattern_.diagonal(diag);
+                    }
+                    else
+                    {
+                        for (const auto& tr : triplets)
                         {
-                            diag[row] += tr.value();
+                            const label row = tr.row();
+                            if (row == tr.col())
+                            {
+                                diag[row] += tr.value();
+                            }
                         }
                     }
                     dofs.sumDiagonal(diag);
@@ -639,29 +719,45 @@ bool Foam::sheetIntegrators::newmark::advance
                         const vector Kb = Kc.T() & bi[k];
                         for (label l = 0; l < nFree[i]; ++l)
                         {
-                            triplets.emplace_back
-                            (
-                                dof0[i] + k, dof0[i] + l, Kb & bi[l]
-                            );
+                            addBlock(i, i, k, l, Kb & bi[l]);
                         }
                     }
+                }
+                if (outsidePattern)
+                {
+                    FatalErrorInFunction
+                        << "a contact block outside the tangent's pattern"
+                        << abort(FatalError);
                 }
             }
 
             // The system: on the master in parallel
-            dofs.gather(triplets);
-            K.resize(dofs.size(), dofs.size());
-            K.setFromTriplets(triplets.begin(), triplets.end());
+            if (fill)
+            {
+                Kp = &pattern_.matrix();
+            }
+            else
+            {
+                dofs.gather(triplets);
+                Kgathered.resize(dofs.size(), dofs.size());
+                Kgathered.setFromTriplets(triplets.begin(), triplets.end());
+                Kp = &Kgathered;
+                if (recording)
+                {
+                    pattern_.setGraph(n, sheet.triangles());
+                }
+            }
             ++nTangents_;
             if (tangentReuse_ > 1)
             {
-                tangent_ = K;
+                tangent_ = *Kp;
                 tangentDofs_ = dof0;
                 tangentDeltaT_ = dt;
                 tangentDiagMax_ = diagMax;
                 tangentAge_ = 1;
             }
         }
+        const spMat& K = *Kp;
 
         // Solve, with a diagonal shift where the tangent is singular
         // (a flat membrane has no stiffness across its plane) or the
@@ -670,14 +766,19 @@ bool Foam::sheetIntegrators::newmark::advance
         bool ok = false;
         while (true)
         {
-            spMat Ks(K);
-            if (shift > 0 && dofs.solving())
+            // (a copy only with a shift: the tangent stays for the
+            // next shift and the modified Newton)
+            spMat Kshifted;
+            const bool shifted = (shift > 0 && dofs.solving());
+            if (shifted)
             {
+                Kshifted = K;
                 for (label k = 0; k < dofs.size(); ++k)
                 {
-                    Ks.coeffRef(k, k) += shift*diagMax;
+                    Kshifted.coeffRef(k, k) += shift*diagMax;
                 }
             }
+            const spMat& Ks = (shifted ? Kshifted : K);
             cpuTime timer;
             scalar dp = 0;
             eVec dus;

@@ -142,6 +142,7 @@ SourceFiles
 #include "pointField.H"
 #include "sparseSolver.H"
 #include "implicitContact.H"
+#include "sheetTangentPattern.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -210,6 +211,9 @@ protected:
         scalar tangentDeltaT_;
         scalar tangentDiagMax_;
         label tangentAge_;
+
+        //- The tangent's fixed sparsity pattern, filled in place (serial)
+        sheetTangentPattern pattern_;
 
         //- The acceleration of the last converged step and its time (the
         //  start of the scheme's dissipation of the next step; not

@@ -20,6 +20,8 @@ License
 
 #include "coefficients.H"
 
+#include <algorithm>
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -49,6 +51,7 @@ Foam::sparseSolvers::BiCGSTAB::BiCGSTAB(const dictionary& dict)
     firstIterations_(0),
     nSolves_(0),
     nFactorisations_(0),
+    nAnalyses_(0),
     nIterationsTotal_(0)
 {
     const dictionary& coeffs = formFlow::modelCoeffs(dict, typeName);
@@ -99,7 +102,12 @@ Foam::sparseSolvers::BiCGSTAB::~BiCGSTAB()
     {
         Info<< "BiCGSTAB: " << nSolves_ << " solves, " << nIterationsTotal_
             << " iterations, " << nFactorisations_
-            << " preconditioner factorisations" << endl;
+            << " preconditioner factorisations";
+        if (ilut_)
+        {
+            Info<< " (" << nAnalyses_ << " orderings)";
+        }
+        Info<< endl;
     }
 }
 
@@ -126,6 +134,29 @@ bool Foam::sparseSolvers::BiCGSTAB::iterate
 }
 
 
+bool Foam::sparseSolvers::BiCGSTAB::analysedPattern(const matrix& K) const
+{
+    if
+    (
+        !K.isCompressed()
+     || analysedOuter_.size() != std::size_t(K.cols() + 1)
+     || analysedInner_.size() != std::size_t(K.nonZeros())
+    )
+    {
+        return false;
+    }
+    return
+        std::equal
+        (
+            analysedOuter_.begin(), analysedOuter_.end(), K.outerIndexPtr()
+        )
+     && std::equal
+        (
+            analysedInner_.begin(), analysedInner_.end(), K.innerIndexPtr()
+        );
+}
+
+
 bool Foam::sparseSolvers::BiCGSTAB::solve
 (
     const matrix& K,
@@ -145,7 +176,23 @@ bool Foam::sparseSolvers::BiCGSTAB::solve
         nonZeros_ = K.nonZeros();
         if (ilut_)
         {
-            ilu_.compute(K);
+            // The fill-reducing ordering (AMD on the pattern of K + K^T)
+            // again only for a new pattern: the tangent's pattern is
+            // fixed while the dofs are (sheetTangentPattern)
+            if (!analysedPattern(K))
+            {
+                ilu_.analyzePattern(K);
+                analysedOuter_.assign
+                (
+                    K.outerIndexPtr(), K.outerIndexPtr() + K.cols() + 1
+                );
+                analysedInner_.assign
+                (
+                    K.innerIndexPtr(), K.innerIndexPtr() + K.nonZeros()
+                );
+                ++nAnalyses_;
+            }
+            ilu_.factorize(K);
             if (ilu_.info() != Eigen::Success)
             {
                 rows_ = -1;

@@ -53,6 +53,8 @@ SourceFiles
 
 #include "sparseSolver.H"
 
+#include <vector>
+
 #include <Eigen/IterativeLinearSolvers>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -90,6 +92,11 @@ class BiCGSTAB
         Eigen::Index rows_;
         Eigen::Index nonZeros_;
 
+        //- The pattern of the last fill-reducing ordering (reused by the
+        //  factorisations of the same pattern)
+        std::vector<int> analysedOuter_;
+        std::vector<int> analysedInner_;
+
         //- Solves since the factorisation, iterations of its first solve
         label age_;
         label firstIterations_;
@@ -97,10 +104,14 @@ class BiCGSTAB
         //- Counters (the log at destruction)
         label nSolves_;
         label nFactorisations_;
+        label nAnalyses_;
         label nIterationsTotal_;
 
 
     // Private Member Functions
+
+        //- Whether the ordering of ilu_ is that of the pattern of K
+        bool analysedPattern(const matrix& K) const;
 
         //- One BiCGSTAB iteration from x = 0 with the current
         //  preconditioner; the iterations in iters
