@@ -449,6 +449,8 @@ bool Foam::sheetIntegrators::newmark::advance
     bool smallStep = false;
     label iter = 0;
     label iterPass = 0;
+    const scalar setTolerance = contact_->updateTolerance();
+    bool setChecked = false;
 
     while (!converged && iterPass < maxIterations_)
     {
@@ -930,8 +932,12 @@ bool Foam::sheetIntegrators::newmark::advance
 
         // Converged with this active set of the tools: update it (the
         // nodes the tools pull released, new penetrations held) and
-        // solve again with the new constraints
-        if (converged)
+        // solve again with the new constraints; with the contact's
+        // updateTolerance also once a set before convergence
+        const bool earlyUpdate =
+            !converged && !setChecked && setTolerance > 0
+         && r <= setTolerance*fScale;
+        if (converged || earlyUpdate)
         {
             const label changed =
                 sheetDofs::combineChanges(contact_->update(x, rInt, t1));
@@ -948,6 +954,11 @@ bool Foam::sheetIntegrators::newmark::advance
                 converged = false;
                 smallStep = false;
                 iterPass = 0;
+                setChecked = false;
+            }
+            else if (earlyUpdate)
+            {
+                setChecked = true;
             }
         }
     }

@@ -49,6 +49,10 @@ Foam::implicitContacts::activeSet::activeSet(const dictionary& dict)
     frictionSlip_(formFlow::readPositiveCoeff(coeffs_, "frictionSlip", 1e-8)),
     epsV_(0),
     maxPasses_(formFlow::readCount(coeffs_, "maxActiveSetPasses", 10, 1)),
+    updateTolerance_
+    (
+        formFlow::readBoundedCoeff(coeffs_, "updateTolerance", 0, 1, 0)
+    ),
     sheet_(nullptr),
     tools_(nullptr),
     dt_(0),
@@ -119,7 +123,7 @@ bool Foam::implicitContacts::activeSet::start
         fcLast_.setSize(n);
         fcLast_ = Zero;
     }
-    nPasses_ = 0;
+    nPasses_ = 1;
     released_.setSize(n);
     released_ = false;
 
@@ -486,12 +490,18 @@ Foam::label Foam::implicitContacts::activeSet::update
         }
     }
 
-    ++nPasses_;
     if (project(x, t1, true))
     {
         changed = true;
     }
-    if (changed && nPasses_ >= maxPasses_)
+
+    // (an update that changes nothing, before or at convergence, is no
+    // new solve)
+    if (changed)
+    {
+        ++nPasses_;
+    }
+    if (changed && nPasses_ > maxPasses_)
     {
         Info<< type() << ": t = " << t1 << " the active set still changes "
             << "after " << maxPasses_ << " solves (maxActiveSetPasses)"

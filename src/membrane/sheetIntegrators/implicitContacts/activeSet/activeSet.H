@@ -29,6 +29,11 @@ Description
     converged Newton solve: a node the tool pulls (f_n < 0) is released,
     a new penetration held, and the Newton iteration continues with the
     new set (at most maxActiveSetPasses solves, else the step is cut).
+    With updateTolerance > 0 the set is also updated once a solve before
+    it converges, where |R| first falls below updateTolerance times the
+    scheme's force scale: a release front moves on without the last
+    Newton iterations of every intermediate set (the update at
+    convergence still decides).
     A node is released at most once a step: one that penetrates again
     after its release is held to the end of the step whatever its
     reaction (else a node whose free motion penetrates and whose held
@@ -59,6 +64,7 @@ Description
             frictionVelocity     1e-5;  // [m/s]
             frictionSlip         1e-8;  // [m]
             maxActiveSetPasses   10;
+            updateTolerance      0;     // e.g. 1e-4; 0: at convergence
         }
     \endverbatim
 
@@ -115,6 +121,10 @@ class activeSet
         //- Number of active-set updates of a step before it is cut
         const label maxPasses_;
 
+        //- The relative residual of the update before convergence (0:
+        //  only at convergence)
+        const scalar updateTolerance_;
+
 
     // State of the step
 
@@ -159,7 +169,7 @@ class activeSet
         //- Has the node been released in this step? (not again)
         boolList released_;
 
-        //- Active-set updates in this step
+        //- Solves of the step with distinct sets (1 + the changes)
         label nPasses_;
 
         //- Counters of the run: held, released
@@ -249,6 +259,11 @@ public:
             const scalar t1,
             const bool activate
         );
+
+        virtual scalar updateTolerance() const
+        {
+            return updateTolerance_;
+        }
 
         virtual label update
         (

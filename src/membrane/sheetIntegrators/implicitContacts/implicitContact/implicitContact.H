@@ -192,8 +192,17 @@ public:
             return false;
         }
 
-        //- At the converged positions x of the step (rInt: the residual
-        //  without contact of every node): release the nodes the tools
+        //- The relative residual (of the scheme's force scale) below
+        //  which the Newton iteration updates the set once before it
+        //  converges (0: only at convergence)
+        virtual scalar updateTolerance() const
+        {
+            return 0;
+        }
+
+        //- At the converged positions x of the step (or at
+        //  updateTolerance; rInt: the residual without contact of every
+        //  node): release the nodes the tools
         //  pull and hold the new penetrations.  1: the held set changed
         //  (the scheme solves again), 0: it did not, -1: it still
         //  changes after the model's number of solves (cut the step)
