@@ -151,6 +151,40 @@ def test_equibiaxial_square_implicit(tmp_path, foam_env, law, scheme):
     assert mon["externalWork"][-1] == pytest.approx(W[-1], rel=0.02)
 
 
+def test_clamp_only_quasi_static_square(tmp_path, foam_env):
+    """A loading by the clamps alone (no pressure, gravity or inertia): the
+    neoHookean square's edges stretched to 1.3 over 0.1 s, quasiStatic.
+    The free nodes carry no force at equilibrium, so a convergence force
+    scale of the free nodes only falls with |R| itself and Newton never
+    converges (the step is cut to minDeltaT); over all nodes it includes
+    the clamps' reactions.  Bands: every step converged, sigma1 = sigma2
+    = the closed form 2 C10 (l^2 - l^-4) and h = h0/l^2 within 0.1 % at
+    0.1 and 0.2 s (test_equibiaxial_square's)."""
+    lam = 1.3
+    law = "neoHookean"
+    case = square_case(
+        tmp_path, law,
+        "clampedPatches (edges);\n"
+        "clampedStretch table ((0 1) (0.1 %g) (0.2 %g));\n"
+        "integration quasiStatic;\n"
+        "quasiStaticCoeffs { deltaT 0.01; maxDeltaT 0.02; minDeltaT 1e-5; }\n"
+        % (lam, lam), law=law, end=0.2)
+    log = mesh_and_run(foam_env, case)
+    steps = all_converged(log, "quasiStatic")
+    assert float(last_time(case)) == pytest.approx(0.2)
+    n = 36
+    sigma = LAWS[law][1](lam)
+    for t in ("0.1", "0.2"):
+        s1 = read_area_scalar(case / t / "sigma1", n)
+        s2 = read_area_scalar(case / t / "sigma2", n)
+        h = read_area_scalar(case / t / "h", n)
+        print(t, "sigma", s1.min() / sigma - 1, s2.max() / sigma - 1,
+              "h", h.max() / (H0 / lam**2) - 1, len(steps), "steps")
+        assert np.allclose(s1, sigma, rtol=1e-3)
+        assert np.allclose(s2, sigma, rtol=1e-3)
+        assert np.allclose(h, H0 / lam**2, rtol=1e-3)
+
+
 VISCOUS_SCHEMES = {
     # the edge table has segments of 2 ms: the steps follow them
     "implicit": "integration implicit;\n"

@@ -333,7 +333,18 @@ bool Foam::sheetIntegrators::newmark::advance
         R.resize(nDof);
         forAll(x, i)
         {
-            if (fixed[i]) continue;
+            if (fixed[i])
+            {
+                // The clamps' and stuck nodes' forces (their reactions)
+                // in the force scale: a loading by the clamps alone has
+                // none on the free nodes at equilibrium
+                for (label k = 0; k < nPerNode && nodes.counted(i); ++k)
+                {
+                    si += sqr(fi[i] & basis[k]);
+                    se += sqr(fe[i] & basis[k]);
+                }
+                continue;
+            }
             vector r = fi[i] - fe[i];
             vector ma(Zero);
             if (inertia_)
@@ -345,7 +356,8 @@ bool Foam::sheetIntegrators::newmark::advance
 
             // The force scale over all the scheme's directions (a node
             // held on a tool carries its weight in the eliminated one;
-            // a node shared by processors counts once)
+            // a node shared by processors counts once; the prescribed
+            // nodes above)
             for (label k = 0; k < nPerNode && nodes.counted(i); ++k)
             {
                 si += sqr(fi[i] & basis[k]);

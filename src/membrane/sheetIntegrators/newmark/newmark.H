@@ -90,6 +90,16 @@ Description
     shift (regularisation of the tangent only, not of the residual) is raised
     and the iteration repeated.
 
+    The force scale of the convergence test, max(|f_int|, |f_ext|, |M a|),
+    is over all nodes, the clamped and stuck ones too (their reactions: a
+    sheet loaded by its clamps alone has no force on its free nodes at
+    equilibrium).
+
+    The tangent of a serial run is filled in place on a fixed sparsity
+    pattern (sheetTangentPattern: the node graph of the elements, the
+    dofs' blocks built again when the dof map changes), the same matrix
+    as the triplets of a parallel run gathered on the master.
+
     The step adapts: it grows by growFactor after a step converged in at most
     growIterations iterations, and a step that does not converge in
     maxIterations is cut by cutFactor and retried from the last converged
