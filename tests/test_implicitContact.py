@@ -86,6 +86,32 @@ def test_contact_plate_activeSet(tmp_path, foam_env, law, coeffs):
     assert mon["contactFraction"][-1] > 0.2
 
 
+def test_contact_plate_update_tolerance(tmp_path, foam_env):
+    """activeSetCoeffs { updateTolerance 1e-4; } (the set updated once a
+    solve before it converges too) on the Coulomb plate (frictionVelocity
+    1e-2 m/s, test_contact_plate_activeSet's) against the update at
+    convergence only: no more steps cut, no node above the plate by more
+    than penetrationTolerance 1e-6 m, the highest point and the contact
+    fraction at the end within 1e-6 m and 0.01 of the other run's (the
+    model's tolerance; both converge to 1e-8 of the force scale), no more
+    Newton iterations."""
+    a = plate_activeSet(tmp_path / "atConvergence", foam_env, "Coulomb",
+                        "frictionVelocity 1e-2;")
+    b = plate_activeSet(tmp_path / "early", foam_env, "Coulomb",
+                        "frictionVelocity 1e-2; updateTolerance 1e-4;")
+    iters = [sum(s[3] for s in r[3]) for r in (a, b)]
+    cuts = [sum(1 for s in r[3] if not s[4]) for r in (a, b)]
+    print("Newton iterations", iters, "cuts", cuts, "highest point", a[0],
+          b[0], "contact", a[1]["contactFraction"][-1],
+          b[1]["contactFraction"][-1])
+    assert cuts[1] <= cuts[0]
+    assert a[0] <= 1e-6 and b[0] <= 1e-6
+    assert abs(a[0] - b[0]) <= 1e-6
+    assert abs(a[1]["contactFraction"][-1]
+               - b[1]["contactFraction"][-1]) <= 0.01
+    assert iters[1] <= iters[0]
+
+
 def test_drop_on_tool_half_thickness_activeSet(tmp_path, foam_env):
     """test_drop_on_tool_half_thickness under implicit activeSet, same
     bands: the mid-surface h/2 above the tool on every node (1 %), every
