@@ -212,9 +212,10 @@ void Foam::sheetTangentPattern::diagonal(scalarField& d) const
 {
     d.setSize(K_.rows());
     d = 0;
+    const int* outer = K_.outerIndexPtr();
     for (label c = 0; c < K_.outerSize(); ++c)
     {
-        for (label p = K_.outerIndexPtr()[c]; p < K_.outerIndexPtr()[c + 1]; ++p)
+        for (label p = outer[c]; p < outer[c + 1]; ++p)
         {
             if (K_.innerIndexPtr()[p] == c)
             {

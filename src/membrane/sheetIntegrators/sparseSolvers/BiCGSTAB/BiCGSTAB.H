@@ -28,7 +28,11 @@ Description
     iterations); it is computed again when the size or the pattern of the
     tangent changes (a change of the active set of the tools), and when a
     solve with a reused one fails or takes more than twice the iterations
-    of the solve right after its computation.
+    of the solve right after its computation.  A factorisation of a
+    tangent with the pattern of the last one (the implicit schemes keep
+    it while the dofs are the same, sheetTangentPattern) keeps the
+    fill-reducing ordering (AMD on K + K^T) and is numeric only; the log
+    at the end counts the orderings.
 
     \verbatim
         linearSolver    BiCGSTAB;
