@@ -297,8 +297,9 @@ def test_fine_flow_mesh_generator():
 @pytest.mark.slow
 def test_fine_smoke(tmp_path, foam_env):
     """hatSection/Allrun -fine with a few steps of each stage: the whole
-    335 x 950 mm blank (67 x 190 faces of 5 mm) formed for 0.002 s (250
-    steps), the 3D synthetic sheet mapped onto the 100320-cell flow mesh
+    335 x 950 mm blank (67 x 190 faces of 5 mm) formed for 0.002 s (the
+    implicit fine case: 6 steps from 1e-4 s, growing 1.5x, each
+    converged), the 3D synthetic sheet mapped onto the 100320-cell flow mesh
     (mapped volume within 1 % of the sheet's), the squeeze for 2 steps
     (to 8.002 s); every field finite and bounded, the plots of the 3D
     case written."""
@@ -319,7 +320,9 @@ def test_fine_smoke(tmp_path, foam_env):
         get_entry(fine / "forming" / "constant" / "membraneProperties",
                   "planeStrainDirection")
     steps = int(re.findall(r"(\d+) steps, sheet volume", log)[-1])
-    assert steps > 200
+    # (250 explicit steps before the fine case went implicit)
+    assert steps >= 5
+    assert "NOT CONVERGED" not in log
     pts, faces, data = sheetio.read_sheet(
         sheetio.sheet_path(fine / "forming", "0.002"))
     assert len(faces) == 67*190
