@@ -28,7 +28,11 @@ Description
     iterations); it is computed again when the size or the pattern of the
     tangent changes (a change of the active set of the tools), and when a
     solve with a reused one fails or takes more than twice the iterations
-    of the solve right after its computation.
+    of the solve right after its computation.  A factorisation of a
+    tangent with the pattern of the last one (the implicit schemes keep
+    it while the dofs are the same, sheetTangentPattern) keeps the
+    fill-reducing ordering (AMD on K + K^T) and is numeric only; the log
+    at the end counts the orderings.
 
     \verbatim
         linearSolver    BiCGSTAB;
@@ -52,6 +56,8 @@ SourceFiles
 #define sparseSolvers_BiCGSTAB_H
 
 #include "sparseSolver.H"
+
+#include <vector>
 
 #include <Eigen/IterativeLinearSolvers>
 
@@ -90,6 +96,11 @@ class BiCGSTAB
         Eigen::Index rows_;
         Eigen::Index nonZeros_;
 
+        //- The pattern of the last fill-reducing ordering (reused by the
+        //  factorisations of the same pattern)
+        std::vector<int> analysedOuter_;
+        std::vector<int> analysedInner_;
+
         //- Solves since the factorisation, iterations of its first solve
         label age_;
         label firstIterations_;
@@ -97,10 +108,14 @@ class BiCGSTAB
         //- Counters (the log at destruction)
         label nSolves_;
         label nFactorisations_;
+        label nAnalyses_;
         label nIterationsTotal_;
 
 
     // Private Member Functions
+
+        //- Whether the ordering of ilu_ is that of the pattern of K
+        bool analysedPattern(const matrix& K) const;
 
         //- One BiCGSTAB iteration from x = 0 with the current
         //  preconditioner; the iterations in iters
