@@ -59,13 +59,23 @@
     {
         newtonFailed = false;
     }
-    else if (newtonLast && pResidual > pResidualBefore)
+    else if
+    (
+        newtonLast && pResidual > viscosityNewtonMaxRate*pResidualBefore
+    )
     {
         newtonFailed = true;
     }
+    // ... from the first iteration where the step started from the
+    // extrapolation of the last two (PIMPLE initialGuess extrapolated):
+    // that start is near the answer
     bool newtonNow =
-        viscosityNewton && !pimple.firstIter() && !newtonFailed
-     && pResidual < viscosityNewtonResidual;
+        viscosityNewton && !newtonFailed
+     && (
+            pimple.firstIter()
+          ? initialGuess.extrapolated()
+          : pResidual < viscosityNewtonResidual
+        );
 
     // Newton: the viscosity's derivative with respect to the strain rate
     // (none for a Newtonian melt: no term, no refactorisation)
@@ -104,14 +114,23 @@
            /max(max(range, pScale), VSMALL);
         pResidualBefore = pimple.firstIter() ? GREAT : pResidualLast;
 
+        // ... and what is compared with residualControl p
+        // (convergenceMeasure)
+        pMeasure = convergence.measure(pResidual, pimple.firstIter());
+
         solverPerformance report("coupledUpSolver", p.name());
-        report.initialResidual() = pResidual;
-        report.finalResidual() = pResidual;
+        report.initialResidual() = pMeasure;
+        report.finalResidual() = pMeasure;
         report.nIterations() = 1;
         mesh.setSolverPerformance(p.name(), report);
 
         Info<< "coupledUpSolver: max|dp|/max(range(p), pScale) = "
-            << pResidual << endl;
+            << pResidual;
+        if (convergence.name() != "increment")
+        {
+            Info<< ", " << convergence.name() << " " << pMeasure;
+        }
+        Info<< endl;
     }
 
     mixtureDilatation = pEqnComp2() & p;

@@ -62,6 +62,18 @@ const scalar viscosityNewtonResidual
   : 0
 );
 
+// ... and back to Picard for the rest of a step after a Newton iteration
+// that reduced the convergence measure by less than a factor
+// viscosityNewtonMaxRate (PIMPLE, default 0.6; Picard's iterations reduce
+// it by about 0.3): nonIsothermal's steps 4 to 6 (the cooling vent air)
+// contracted by 0.5 to 0.8 an iteration with Newton to the cap
+const scalar viscosityNewtonMaxRate
+(
+    viscosityNewton
+  ? formFlow::readPositiveCoeff(pimpleDict, "viscosityNewtonMaxRate", 0.6)
+  : 0
+);
+
 // Newton in the last outer iteration (a switch refactorises)
 bool newtonLast = false;
 
@@ -111,6 +123,11 @@ if (coupling == "coupled" && reuseFactors)
 // (coupled, reuseFactorsMaxRate)
 scalar pResidualBefore = GREAT;
 
+// The start of a step's outer iterations, PIMPLE initialGuess: previous
+// (default: the last step's solution) or extrapolated (U, p, phi linear
+// in time from the last two steps, stepExtrapolation)
+formFlow::stepExtrapolation initialGuess(pimpleDict);
+
 // The tolerance of residualControl p (none: no convergence warning)
 scalar pTolerance = -1;
 if (pimpleDict.isDict("residualControl"))
@@ -124,6 +141,22 @@ if (pimpleDict.isDict("residualControl"))
 
 // The convergence measure of the last outer iteration
 scalar pResidual = GREAT;
+
+// coupled: what is compared with residualControl p, PIMPLE
+// convergenceMeasure: increment (default, pResidual itself) or
+// errorEstimate (the error of the iterate that the decay of the last
+// increments gives, formFlow::convergenceMeasure)
+formFlow::convergenceMeasure convergence(pimpleDict);
+if (convergence.name() != "increment" && coupling != "coupled")
+{
+    FatalIOErrorInFunction(pimpleDict)
+        << "convergenceMeasure " << convergence.name() << " in "
+        << pimpleDict.name() << " needs coupling coupled; found coupling "
+        << coupling << exit(FatalIOError);
+}
+
+// ... its value in the last outer iteration
+scalar pMeasure = GREAT;
 
 // coupled: the relative flux of the last energy equation (T is solved
 // after the outer iterations), on which the air's thermal density change

@@ -65,6 +65,9 @@ Description
 #include "materialTransport.H"
 #include "pressureIncrementMatrix.H"
 #include "coupledUpSolver.H"
+#include "outerControl.H"
+#include "stepExtrapolation.H"
+#include "convergenceMeasure.H"
 #include "IFstream.H"
 #include "polyMeshTools.H"
 #include "progressEstimator.H"
@@ -94,7 +97,9 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createMesh.H"
 
-    pimpleControl pimple(mesh);
+    // PIMPLE with the choice of ending at the iteration that meets
+    // residualControl (extraFinalIteration)
+    formFlow::outerControl pimple(mesh);
 
     #include "createTimeControls.H"
     #include "readTimeControls.H"
@@ -150,6 +155,10 @@ int main(int argc, char *argv[])
         // the thermal part of the air's density change, compressibility.H)
         phiT = phi;
 
+        // The start of the outer iterations (PIMPLE initialGuess; after
+        // phiT, which stays the last energy equation's flux)
+        initialGuess.start(U, p, phi);
+
         label nOuter = 0;
         {
             const muteInfo mute(quiet);
@@ -194,13 +203,26 @@ int main(int argc, char *argv[])
         }
 
         // A step that ends at the outer-iteration cap unconverged says so
-        if (pTolerance > 0 && pResidual > pTolerance)
+        if
+        (
+            pTolerance > 0
+         && (coupledUpPtr.valid() ? pMeasure : pResidual) > pTolerance
+        )
         {
+            // ... and, with convergenceMeasure errorEstimate, its value
+            std::string measured;
+            if (coupledUpPtr.valid() && convergence.name() != "increment")
+            {
+                measured =
+                    " (" + convergence.name() + " " + Foam::name(pMeasure)
+                  + ")";
+            }
             WarningInFunction
                 << "Step " << runTime.timeIndex() << " (t = "
                 << runTime.timeName() << " s) not converged in " << nOuter
                 << " outer iterations: max|dp|/max(range(p), pScale) = "
-                << pResidual << " above residualControl p tolerance "
+                << pResidual << measured.c_str()
+                << " above residualControl p tolerance "
                 << pTolerance << " (" << coupling << " coupling)" << endl;
         }
 
