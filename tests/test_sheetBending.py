@@ -50,12 +50,15 @@ def cantilever_reference():
     return RHO * CG * CT * CL**4 / (8 * rigidity(CT))
 
 
-def cantilever(env, tmp_path, nx):
+def strip_at_rest(env, case_dir, nx, g):
+    """The cantilever strip (nx faces, plane strain, one face wide, the
+    left end clamped) under gravity g, explicit with the damping
+    2 omega_1 run to rest (0.35 s): the case and its log and monitor."""
     D = rigidity(CT)
     omega1 = 1.875**2 * np.sqrt(D / (RHO * CT)) / CL**2
-    case = rect_case(tmp_path / ("cantilever%d" % nx), nx, 1, CL, CB, CT, f"""
+    case = rect_case(case_dir, nx, 1, CL, CB, CT, f"""
 clampedPatches (left);
-gravity (0 0 -{CG});
+gravity (0 0 -{g});
 pressure constant 0;
 planeStrainDirection (0 1 0);
 damping {2 * omega1};
@@ -64,6 +67,12 @@ bending basicShellTriangle;
     log, mon = run(env, case)
     # at rest: a residual oscillation of relative amplitude < 1e-3
     assert mon["kineticEnergy"][-1] < 1e-6 * mon["internalEnergy"][-1]
+    return case, log, mon
+
+
+def cantilever(env, tmp_path, nx):
+    _, log, mon = strip_at_rest(env, tmp_path / ("cantilever%d" % nx), nx,
+                                CG)
     # the tip, the largest displacement (its axial part is O(w^2/L))
     return log, mon["maxDisplacement"][-1] / cantilever_reference() - 1, mon
 
@@ -282,19 +291,9 @@ def elastica_errors(env, tmp_path, nx):
     the damping 2 omega_1 to rest: the relative errors of the tip's
     deflection and of its horizontal draw-in (x/L - 1) against the
     inextensible elastica (elastica_tip)."""
-    D = rigidity(CT)
-    g = ALPHA * D / (RHO * CT * CL**3)
-    omega1 = 1.875**2 * np.sqrt(D / (RHO * CT)) / CL**2
-    case = rect_case(tmp_path / ("elastica%d" % nx), nx, 1, CL, CB, CT, f"""
-clampedPatches (left);
-gravity (0 0 -{g});
-pressure constant 0;
-planeStrainDirection (0 1 0);
-damping {2 * omega1};
-bending basicShellTriangle;
-""", endTime=0.35)
-    log, mon = run(env, case)
-    assert mon["kineticEnergy"][-1] < 1e-6 * mon["internalEnergy"][-1]
+    g = ALPHA * rigidity(CT) / (RHO * CT * CL**3)
+    case, log, mon = strip_at_rest(env, tmp_path / ("elastica%d" % nx), nx,
+                                   g)
     xt, zt, _ = elastica_tip(ALPHA)
     p, p0 = tip_position(case, "0.35")
     ez = (p[2] - p0[2]) / (zt * CL) - 1

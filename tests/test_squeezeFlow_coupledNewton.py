@@ -14,40 +14,20 @@ to 1e-5 relative as tests/test_squeezeFlow_coupled.py does for fresh and
 reused LU factors.
 """
 
-import re
-import shutil
-
 import numpy as np
-from foamlib import FoamFile
 
-from conftest import REPO, run_app
+from conftest import run_app
 from formflow.studies import load_dat
-
-NONISO = REPO / "tutorials" / "squeezeFlowFoam" / "nonIsothermal"
-PROGRESS = re.compile(r"(?m)^Time = \S+  step (\d+)  outer (\d+)  ")
+from test_squeezeFlow_coupledStart import PROGRESS
+from test_squeezeFlow_coupledStart import case_of as nonIsothermal_case
 
 
 def case_of(tmp_path, foam_env, name, coupling, linearisation):
     """tutorials/squeezeFlowFoam/nonIsothermal (Cross-WLF n = 0.3 card,
     Tait, energy, crystallisation, fibres, vents with air), 5 steps of
-    1e-4 s, cap 20."""
-    case = tmp_path / name
-    shutil.copytree(NONISO, case)
-    shutil.copytree(case / "0.orig", case / "0")
-    f = FoamFile(case / "system" / "fvSolution")
-    f[("PIMPLE", "coupling")] = coupling
-    f[("PIMPLE", "viscosityLinearisation")] = linearisation
-    f[("PIMPLE", "nOuterCorrectors")] = 20
-    for key in ("p", "pFinal"):
-        f[("relaxationFactors", "fields", key)] = 1
-    for key in ("U", "UFinal"):
-        f[("relaxationFactors", "equations", key)] = 1
-    c = FoamFile(case / "system" / "controlDict")
-    c["endTime"] = 5.05e-4
-    c["adjustTimeStep"] = False
-    run_app(foam_env, ["blockMesh"], case)
-    run_app(foam_env, ["setFields"], case)
-    return case
+    1e-4 s, cap 20 (tests/test_squeezeFlow_coupledStart.py's case)."""
+    return nonIsothermal_case(tmp_path, foam_env, name, {
+        "coupling": coupling, "viscosityLinearisation": linearisation})
 
 
 def run(foam_env, case):
