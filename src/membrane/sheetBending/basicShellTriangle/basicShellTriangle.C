@@ -33,24 +33,6 @@ namespace sheetBendings
 }
 
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-//- A:B of two in-plane symmetric tensors
-inline Foam::scalar ddot
-(
-    const Foam::symmTensor2D& A,
-    const Foam::symmTensor2D& B
-)
-{
-    return A.xx()*B.xx() + 2*A.xy()*B.xy() + A.yy()*B.yy();
-}
-
-} // End anonymous namespace
-
-
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 Foam::scalar Foam::sheetBendings::basicShellTriangle::hingeAngle
@@ -111,66 +93,6 @@ Foam::scalar Foam::sheetBendings::basicShellTriangle::hingeAngle
 }
 
 
-Foam::scalar Foam::sheetBendings::basicShellTriangle::thicknessCube
-(
-    const label t,
-    const symmTensor2D& C
-) const
-{
-    const scalar detC = max(C.xx()*C.yy() - sqr(C.xy()), VSMALL);
-    const scalar h0 = triH0()[t];
-    const scalar J = lawPoint(triFace()[t]).J;
-
-    // h0 h^2, h = J h0/sqrt(det C) the current thickness
-    return h0*sqr(J*h0)/detC;
-}
-
-
-void Foam::sheetBendings::basicShellTriangle::moments
-(
-    const label facei,
-    const symmTensor2D& C,
-    const symmTensor2D& Edot,
-    const scalar I,
-    const scalar h,
-    const symmTensor2D& kappa,
-    const symmTensor2D& kappaDot,
-    symmTensor2D& me,
-    symmTensor2D& mv
-) const
-{
-    me = Zero;
-    mv = Zero;
-
-    const membraneLaw& law = sheet_.law();
-    const membraneLaw::facePoint fp = lawPoint(facei);
-    membraneLaw::response rp, rm;
-
-    // Elastic: S(E + z kappa) through the thickness, linearised
-    const scalar k = Foam::sqrt(ddot(kappa, kappa));
-    if (k > VSMALL && law.waveModulus(fp, 1, 1) > 0)
-    {
-        const symmTensor2D dC = (2*eps_/k)*kappa;
-        law.bendingStress(C + dC, Edot, fp, rp);
-        law.bendingStress(C - dC, Edot, fp, rm);
-        me = (fLayerE_[facei]*I*k/(2*eps_))*(rp.S - rm.S);
-    }
-
-    // Viscous: S(Edot + z kappaDot), linearised about the membrane's
-    // rate (or the bending rate h/2 |kappaDot| at the surfaces)
-    const scalar kd = Foam::sqrt(ddot(kappaDot, kappaDot));
-    if (kd > VSMALL && law.restViscosity(fp) > 0)
-    {
-        const scalar rate = max(Foam::sqrt(ddot(Edot, Edot)), 0.5*h*kd);
-        const scalar de = eps_*max(rate, VSMALL);
-        const symmTensor2D dE = (de/kd)*kappaDot;
-        law.bendingStress(C, Edot + dE, fp, rp);
-        law.bendingStress(C, Edot - dE, fp, rm);
-        mv = (fLayerV_[facei]*I*kd/(2*de))*(rp.S - rm.S);
-    }
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::sheetBendings::basicShellTriangle::basicShellTriangle
@@ -180,8 +102,7 @@ Foam::sheetBendings::basicShellTriangle::basicShellTriangle
 )
 :
     sheetBending(dict, sheet),
-    clampedRotation_(true),
-    eps_(1e-6)
+    clampedRotation_(true)
 {
     const dictionary coeffs(dict.subOrEmptyDict(typeName + "Coeffs"));
     const word clampedEdges
@@ -376,8 +297,6 @@ Foam::sheetBendings::basicShellTriangle::basicShellTriangle
     tEdot_.setSize(nTri);
     tI_.setSize(nTri, 0);
     tM_.setSize(nTri, Zero);
-    fLayerE_.setSize(nFaces, 1);
-    fLayerV_.setSize(nFaces, 1);
 
     Info<< "    " << typeName << "Coeffs { clampedEdges "
         << clampedEdges << (coeffs.found("clampedEdges") ? "" : " (default)")
@@ -578,53 +497,18 @@ void Foam::sheetBendings::basicShellTriangle::tangents
     const tangentFunction& Kt
 ) const
 {
-    // Central differences of the element force, as the membrane
-    // triangles': O(eps^2), Newton quadratic down to about eps^2 relative
-    const scalar eps = 1e-6;
-
-    pointField xw(x);
-    vectorField vw(v);
-    List<vector> fp, fm;
     scalar W = 0, P = 0;
-
-    forAll(fNodes_, f)
-    {
-        const labelList& nodes = fNodes_[f];
-        const label n = nodes.size();
-        scalarSquareMatrix Ke(3*n, Zero);
-        const scalar h = eps*Foam::sqrt(fA_[f]);
-
-        forAll(nodes, b)
+    differenceTangents
+    (
+        fNodes_,
+        sqrt(fA_),
+        [&](const label f, const pointField& xw, const vectorField& vw,
+            List<vector>& fe)
         {
-            const label pb = nodes[b];
-            for (direction j = 0; j < 3; ++j)
-            {
-                const scalar x0 = xw[pb][j];
-                const scalar v0 = vw[pb][j];
-
-                xw[pb][j] = x0 + h;
-                vw[pb][j] = v0 + dvdx*h;
-                faceForces(f, xw, vw, fp, W, P);
-
-                xw[pb][j] = x0 - h;
-                vw[pb][j] = v0 - dvdx*h;
-                faceForces(f, xw, vw, fm, W, P);
-
-                xw[pb][j] = x0;
-                vw[pb][j] = v0;
-
-                for (label a = 0; a < n; ++a)
-                {
-                    for (direction i = 0; i < 3; ++i)
-                    {
-                        Ke(3*a + i, 3*b + j) = (fp[a][i] - fm[a][i])/(2*h);
-                    }
-                }
-            }
-        }
-
-        Kt(nodes, Ke);
-    }
+            faceForces(f, xw, vw, fe, W, P);
+        },
+        x, v, dvdx, Kt
+    );
 }
 
 
@@ -635,39 +519,7 @@ void Foam::sheetBendings::basicShellTriangle::setLayers
     const label N
 )
 {
-    if (N < 2)
-    {
-        return;
-    }
-
-    // Weights int z^2 dz/(h^3/12) of the layers, z/h from 1/2 (+n) down
-    scalarField w(N);
-    for (label j = 0; j < N; ++j)
-    {
-        const scalar zt = 0.5 - scalar(j)/N;
-        const scalar zb = 0.5 - scalar(j + 1)/N;
-        w[j] = 4*(pow3(zt) - pow3(zb));
-    }
-
-    const membraneLaw& law = sheet_.law();
-    forAll(fLayerE_, f)
-    {
-        const membraneLaw::facePoint fp = lawPoint(f);
-        const scalar Em = law.waveModulus(fp, 1, 1);
-        const scalar etam = law.restViscosity(fp);
-        scalar E = 0;
-        scalar eta = 0;
-        for (label j = 0; j < N; ++j)
-        {
-            membraneLaw::facePoint fj = fp;
-            fj.T = T[f*N + j];
-            fj.X = X[f*N + j];
-            E += w[j]*law.waveModulus(fj, 1, 1);
-            eta += w[j]*law.restViscosity(fj);
-        }
-        fLayerE_[f] = (Em > VSMALL ? E/Em : 1);
-        fLayerV_[f] = (etam > VSMALL ? eta/etam : 1);
-    }
+    layerWeights(T, X, N);
 }
 
 
@@ -678,29 +530,7 @@ Foam::scalar Foam::sheetBendings::basicShellTriangle::deltaT
     const scalar c
 ) const
 {
-    const membraneLaw& law = sheet_.law();
-    const membraneLaw::facePoint fp = lawPoint(triFace()[t]);
-
-    const symmTensor2D& C = triC()[t];
-    const scalar m = 0.5*(C.xx() + C.yy());
-    const scalar r = Foam::sqrt(sqr(0.5*(C.xx() - C.yy())) + sqr(C.xy()));
-    const scalar l1 = Foam::sqrt(m + r);
-    const scalar l2 = Foam::sqrt(max(m - r, VSMALL));
-
-    const scalar I = thicknessCube(t, C)/12;
-    const scalar rhoH = triRho()[t]*triH0()[t];
-    const scalar L2 = sqr(L);
-
-    // The beam's central-difference bound: lambda_max = 16 D/(rho h L^4)
-    const label f = triFace()[t];
-    const scalar omega =
-        4*Foam::sqrt
-        (
-            max(fLayerE_[f]*law.waveModulus(fp, l1, l2), 0)*I/rhoH
-        )/L2;
-    const scalar cb = 16*4*fLayerV_[f]*triEta()[t]*I/(rhoH*sqr(L2));
-
-    return 2/(Foam::sqrt(sqr(omega) + sqr(0.5*cb)) + 0.5*cb + VSMALL);
+    return beamDeltaT(t, L, c);
 }
 
 

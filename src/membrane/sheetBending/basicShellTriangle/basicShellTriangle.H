@@ -130,9 +130,6 @@ class basicShellTriangle
         //- Rotation of the clamped boundary edges fixed?
         bool clampedRotation_;
 
-        //- Relative step of the central differences of the law
-        const scalar eps_;
-
         //- (2 A/l_i) G_i G_i of edge i of triangle t, at 3 t + i
         List<symmTensor2D> B_;
 
@@ -184,10 +181,6 @@ class basicShellTriangle
         //  mean of its triangles')
             mutable List<symmTensor2D> fKappa_;
 
-        //- Through-thickness layers (sheetHeat): the elastic and the
-        //  viscous moment of every face over those at its mean state
-            scalarField fLayerE_;
-            scalarField fLayerV_;
 
 
     // Private Member Functions
@@ -201,25 +194,6 @@ class basicShellTriangle
             const pointField& x,
             FixedList<vector, 4>& g
         ) const;
-
-        //- Bending moments (elastic, viscous) of face facei [N] at its
-        //  membrane state C, Edot, thickness moment I = h0 h^2/12
-        //  [m^3] and thickness h [m], curvature kappa and rate kappaDot
-        void moments
-        (
-            const label facei,
-            const symmTensor2D& C,
-            const symmTensor2D& Edot,
-            const scalar I,
-            const scalar h,
-            const symmTensor2D& kappa,
-            const symmTensor2D& kappaDot,
-            symmTensor2D& me,
-            symmTensor2D& mv
-        ) const;
-
-        //- The thickness moment h0 h^2 of triangle t [m^3] at its C
-        scalar thicknessCube(const label t, const symmTensor2D& C) const;
 
         //- The bending element of face f: the forces fe on the nodes
         //  fNodes_[f] at positions x and velocities v; adds its strain

@@ -129,6 +129,103 @@ protected:
         {
             sheet_.triangleStrain(ti, x1, x2, x3, v1, v2, v3, g1, g2, C, Edot);
         }
+        const faMesh& aMesh() const
+        {
+            return sheet_.aMesh_;
+        }
+        const vectorField& faceE1() const
+        {
+            return sheet_.faceE1_;
+        }
+        const vectorField& faceE2() const
+        {
+            return sheet_.faceE2_;
+        }
+        const vectorField& faceN() const
+        {
+            return sheet_.faceN_;
+        }
+
+
+    // Protected Data: the moment law shared by the models
+
+        //- Relative step of the central differences of the law
+        const scalar eps_;
+
+        //- Through-thickness layers (sheetHeat): the elastic and the
+        //  viscous moment of every face over those at its mean state
+        scalarField fLayerE_;
+        scalarField fLayerV_;
+
+
+    // Protected Member Functions: the moment law shared by the models
+
+        //- A:B of two in-plane symmetric tensors
+        static scalar ddot(const symmTensor2D& A, const symmTensor2D& B)
+        {
+            return A.xx()*B.xx() + 2*A.xy()*B.xy() + A.yy()*B.yy();
+        }
+
+        //- The thickness moment h0 h^2 of triangle t [m^3] at its C
+        scalar thicknessCube(const label t, const symmTensor2D& C) const;
+
+        //- Bending moments (elastic, viscous) of face facei [N] at its
+        //  membrane state C, Edot, thickness moment I = h0 h^2/12
+        //  [m^3] and thickness h [m], curvature kappa and rate kappaDot:
+        //  the law's stress through the thickness, linear in z
+        //  (membraneLaw::bendingStress by central differences)
+        void moments
+        (
+            const label facei,
+            const symmTensor2D& C,
+            const symmTensor2D& Edot,
+            const scalar I,
+            const scalar h,
+            const symmTensor2D& kappa,
+            const symmTensor2D& kappaDot,
+            symmTensor2D& me,
+            symmTensor2D& mv
+        ) const;
+
+        //- Set fLayerE_, fLayerV_ from the layers (setLayers of a model)
+        void layerWeights
+        (
+            const scalarField& T,
+            const scalarField& X,
+            const label nLayers
+        );
+
+        //- The beam's central-difference bound of triangle ti [s]:
+        //  lambda_max = 16 D/(rho h L^4) (deltaT of a model)
+        scalar beamDeltaT(const label ti, const scalar L, const scalar c)
+            const;
+
+        //- Central differences of the element forces elementForces(e,
+        //  x, v, fe) of every element e (nodes elementNodes[e], step
+        //  1e-6 of size[e]) over its nodes' coordinates, the velocities
+        //  moved with dvdx: the O(eps^2) tangent, passed to Kt
+        void differenceTangents
+        (
+            const labelListList& elementNodes,
+            const scalarField& size,
+            const std::function
+            <
+                void
+                (
+                    const label,
+                    const pointField&,
+                    const vectorField&,
+                    List<vector>&
+                )
+            >& elementForces,
+            const pointField& x,
+            const vectorField& v,
+            const scalar dvdx,
+            const std::function
+            <
+                void(const labelUList&, const scalarSquareMatrix&)
+            >& Kt
+        ) const;
 
 
 public:
