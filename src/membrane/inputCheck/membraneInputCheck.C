@@ -302,7 +302,7 @@ void Foam::membraneInputCheck::checkKeywords
         "deltaTFactor", "maxDeltaT", "gravity", "massScaling", "minStretch",
         "wrinkling", "wrinklingResidual", "planeStrainDirection", "tools",
         // Its bending stiffness (sheetBending)
-        "bending", "basicShellTriangleCoeffs",
+        "bending", "basicShellTriangleCoeffs", "quadraticFitCoeffs",
         // Its time integration (sheetIntegration)
         "integration", "implicitCoeffs", "quasiStaticCoeffs"
     });
