@@ -23,37 +23,43 @@ explicit test with wrinkling (+0.4859 % there and here).
 """
 
 import numpy as np
+import pytest
 
 from test_implicitMembrane import newton_steps
-from test_sheetBending import (CB, CL, CT, PA, PT, RHO, cantilever_reference,
-                               navier_centre, rect_case, rigidity, run)
+from test_sheetBending import (CB, CL, CT, MODELS, PA, PT, RHO,
+                               cantilever_reference, navier_centre,
+                               rect_case, rigidity, run)
 
 
-def cantilever_implicit(env, path, g, endTime, dt=0.005, damping=True):
+def cantilever_implicit(env, path, g, endTime, dt=0.005, damping=True,
+                        model="basicShellTriangle"):
     """The strip of test_sheetBending.cantilever (20 faces) under Newmark
     with steps dt, the explicit test's damping 2 omega_1."""
     D = rigidity(CT)
     omega1 = 1.875**2 * np.sqrt(D / (RHO * CT)) / CL**2
-    case = rect_case(path / ("implicit%g" % g), 20, 1, CL, CB, CT, f"""
+    case = rect_case(path / ("implicit%s%g" % (model, g)), 20, 1, CL, CB, CT,
+                     f"""
 clampedPatches (left);
 gravity (0 0 -{g});
 pressure constant 0;
 planeStrainDirection (0 1 0);
 damping {2 * omega1 if damping else 0};
 wrinkling false;
-bending basicShellTriangle;
+bending {model};
 integration implicit;
 implicitCoeffs {{ deltaT {dt}; maxDeltaT {dt}; }}
 """, endTime=endTime, monitor=1)
     return run(env, case)
 
 
-def test_cantilever_implicit(tmp_path, foam_env):
+@pytest.mark.parametrize("model", MODELS)
+def test_cantilever_implicit(tmp_path, foam_env, model):
     """Tip deflection within 2 % at 20 faces (the explicit test's band;
     measured +0.4859 %, explicit +0.4859 %), at rest (kinetic energy below
     1e-6 of the strain energy, the explicit test's criterion), every step
     converged (measured 70 steps, 2 to 4 Newton iterations)."""
-    log, mon = cantilever_implicit(foam_env, tmp_path, 1.0, 0.35)
+    log, mon = cantilever_implicit(foam_env, tmp_path, 1.0, 0.35,
+                                   model=model)
     steps = newton_steps(log)
     assert len(steps) == 70 and all(s[4] for s in steps)
     assert mon["kineticEnergy"][-1] < 1e-6 * mon["internalEnergy"][-1]
@@ -63,7 +69,8 @@ def test_cantilever_implicit(tmp_path, foam_env):
     assert abs(err) < 0.02
 
 
-def test_simply_supported_plate_quasi_static(tmp_path, foam_env):
+@pytest.mark.parametrize("model", MODELS)
+def test_simply_supported_plate_quasi_static(tmp_path, foam_env, model):
     """Centre deflection against Navier's series within 2 % at 16 x 16
     (the explicit test's band; measured +1.2276 %, explicit +1.2275 %)
     in one quasiStatic step of at most 3 Newton iterations."""
@@ -73,8 +80,8 @@ def test_simply_supported_plate_quasi_static(tmp_path, foam_env):
 clampedPatches (left right front rear);
 gravity (0 0 0);
 pressure constant {p};
-bending basicShellTriangle;
-basicShellTriangleCoeffs {{ clampedEdges simplySupported; }}
+bending {model};
+{model}Coeffs {{ clampedEdges simplySupported; }}
 integration quasiStatic;
 quasiStaticCoeffs {{ deltaT 1; maxDeltaT 1; }}
 """, endTime=1, monitor=1)
@@ -86,7 +93,8 @@ quasiStaticCoeffs {{ deltaT 1; maxDeltaT 1; }}
     assert abs(err) < 0.02
 
 
-def test_newton_quadratic_with_bending(tmp_path, foam_env):
+@pytest.mark.parametrize("model", MODELS)
+def test_newton_quadratic_with_bending(tmp_path, foam_env, model):
     """Large deflection (g = 60: q L^4/(8 D) = 0.27 L), undamped, 10
     steps of 2 ms: near the solution the residual falls quadratically.
     test_implicitMembrane's measure: with e_k = |R_k|/|R_0|, log
@@ -96,7 +104,7 @@ def test_newton_quadratic_with_bending(tmp_path, foam_env):
     round-off (measured 3e-11 to 1.2e-10 N, the in-plane stiffness E t
     times the positions' round-off)."""
     log, mon = cantilever_implicit(foam_env, tmp_path, 60.0, 0.02, 0.002,
-                                   damping=False)
+                                   damping=False, model=model)
     steps = newton_steps(log)
     assert len(steps) == 10 and all(s[4] for s in steps)
     ratios = []

@@ -25,6 +25,11 @@ interior faces are those without a boundary edge.
   +1.38 % at 5, 10, 20 %: quadratic in the distortion).  The constant
   curvature per face on the distorted mesh is an expected failure
   (xfail, strict: it flags when it starts to pass).
+
+bending quadraticFit (the least-squares quadratic of every face's patch)
+passes it: its curvature is exact for a quadratic mid-surface, so on the
+distorted meshes the face curvature is constant to O((kappa h)^2) and
+falls with second order (test_fit_patch_distorted_order).
 """
 
 import numpy as np
@@ -38,13 +43,14 @@ PL, PTH = 0.1, 1e-3       # side, thickness [m]
 KAPPA = 10.0              # [1/m]: kappa L = 1
 
 
-def patch(env, tmp_path, n, amp, kappa=KAPPA, seed=1):
+def patch(env, tmp_path, n, amp, kappa=KAPPA, seed=1,
+          model="basicShellTriangle"):
     """The n x n sheet, its interior nodes moved by up to amp face sizes
     in x and y (the same for the two layers of the one-cell mesh), on
     the cylinder: the faceCurvature table and the application's log."""
-    case = rect_case(tmp_path / ("patch%d_%g" % (n, amp)), n, n, PL, PL,
-                     PTH, "clampedPatches ();\ngravity (0 0 0);\n"
-                     "pressure constant 0;\nbending basicShellTriangle;\n",
+    case = rect_case(tmp_path / ("patch%s%d_%g" % (model, n, amp)), n, n,
+                     PL, PL, PTH, "clampedPatches ();\ngravity (0 0 0);\n"
+                     "pressure constant 0;\nbending %s;\n" % model,
                      endTime=1e-6)
     run_app(env, ["blockMesh"], case)
     pf = case / "constant" / "polyMesh" / "points"
@@ -124,12 +130,57 @@ def test_patch_irregular_distortion_linear(tmp_path, foam_env):
     assert r_tr == pytest.approx(2, rel=0.15)
 
 
-@pytest.mark.xfail(strict=True, reason="the basic shell triangle's face "
-                   "curvature is not constant on a distorted mesh (issue "
-                   "18: O(1) per face, linear in the distortion)")
-def test_patch_irregular_constant_curvature(tmp_path, foam_env):
+@pytest.mark.parametrize("model", [
+    pytest.param("basicShellTriangle", marks=pytest.mark.xfail(
+        strict=True, reason="the basic shell triangle's face curvature is "
+        "not constant on a distorted mesh (issue 18: O(1) per face, linear "
+        "in the distortion)")),
+    "quadraticFit"])
+def test_patch_irregular_constant_curvature(tmp_path, foam_env, model):
     """The classical patch test on the distorted mesh: constant
-    curvature on every interior face within 1 %."""
-    F, _ = patch(foam_env, tmp_path, 16, 0.2)
+    curvature on every interior face within 1 % (quadraticFit: measured
+    trace -0.105 % .. -0.065 %, |det| 8.7e-5 kappa^2)."""
+    F, _ = patch(foam_env, tmp_path, 16, 0.2, model=model)
     tr, det, _ = interior_errors(F)
     assert np.abs(tr).max() < 0.01 and det.max() < 1e-4
+
+
+# ---------------------------------------------------------------------------
+# quadraticFit: the least-squares quadratic of every face's patch
+# ---------------------------------------------------------------------------
+
+def test_fit_patch_distorted_order(tmp_path, foam_env):
+    """bending quadraticFit on the distorted meshes (interior nodes moved
+    by up to 20 % of the face size) of 8 x 8, 16 x 16, 32 x 32 faces: the
+    fit is exact for a quadratic mid-surface, the chords on the cylinder
+    are quadratic to O(kappa^3 X^4), so the face curvature is constant to
+    O((kappa h)^2), h = L/n:
+    - every interior face: |trace/kappa - 1| < 0.5 (kappa h)^2 (measured
+      0.25, 0.27, 0.27 (kappa h)^2) and |det|/kappa^2 < 0.05 (kappa h)^2
+      (measured 0.010, 0.022, 0.024);
+    - the largest trace error and the interior faces' energy error fall
+      with second order: band 1.7 to 2.3 (measured trace 3.9e-3,
+      1.05e-3, 2.6e-4: 1.89, 2.00; energy -6.7e-3, -1.7e-3, -4.3e-4:
+      1.98, 2.00);
+    - the regular 8 x 8 mesh within the same band (measured trace
+      -3.25e-3 = 0.21 (kappa h)^2 on every face)."""
+    F, _ = patch(foam_env, tmp_path, 8, 0.0, model="quadraticFit")
+    tr, det, _ = interior_errors(F)
+    assert np.abs(tr).max() < 0.5 * (KAPPA * PL / 8)**2
+    trs, eWs = [], []
+    for n in (8, 16, 32):
+        F, log = patch(foam_env, tmp_path, n, 0.2, model="quadraticFit")
+        assert "bending quadraticFit" in log
+        tr, det, eW = interior_errors(F)
+        kh2 = (KAPPA * PL / n)**2
+        print("quadraticFit %d: trace" % n, tr.min(), tr.max(), "det",
+              det.max(), "W", eW, "per (kappa h)^2",
+              np.abs(tr).max() / kh2, det.max() / kh2)
+        assert np.abs(tr).max() < 0.5 * kh2
+        assert det.max() < 0.05 * kh2
+        trs.append(np.abs(tr).max())
+        eWs.append(abs(eW))
+    for e in (trs, eWs):
+        orders = np.log2(np.array(e[:-1]) / np.array(e[1:]))
+        print("orders", orders)
+        assert np.all((1.7 < orders) & (orders < 2.3))

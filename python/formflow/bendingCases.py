@@ -154,14 +154,17 @@ def navier_centre(p, a, D, terms=199):
     return 16 * p * a**4 / (np.pi**6 * D) * s.sum()
 
 
-def plate(env, tmp_path, n, edges, endTime=0.02, bending=True, extra=""):
+def plate(env, tmp_path, n, edges, endTime=0.02, bending=True, extra="",
+          model="basicShellTriangle"):
     D = rigidity(PT)
     p = 1e-3 * PT * D / PA**4        # w/t ~ 4e-3 (simply supported)
     omega = 2 * np.pi**2 / PA**2 * np.sqrt(D / (RHO * PT))
-    bendingEntries = ("bending basicShellTriangle;\n"
-                      f"basicShellTriangleCoeffs {{ clampedEdges {edges}; }}\n"
+    bendingEntries = (f"bending {model};\n"
+                      f"{model}Coeffs {{ clampedEdges {edges}; }}\n"
                       if bending else "")
-    case = rect_case(tmp_path / ("plate%d%s" % (n, edges)), n, n, PA, PA, PT,
+    case = rect_case(tmp_path / ("plate%s%d%s" % (model if bending else "",
+                                                 n, edges)),
+                     n, n, PA, PA, PT,
                      f"""
 clampedPatches (left right front rear);
 gravity (0 0 0);
