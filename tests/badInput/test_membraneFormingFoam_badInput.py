@@ -199,6 +199,14 @@ CASES = [
     ("minStretch_above_one", props("minStretch 2;"), [MP, "minStretch"]),
     ("reportInterval_zero", props("reportInterval 0;"),
      [MP, "reportInterval"]),
+    ("quadraticFit_stabilisation_negative",
+     props("bending quadraticFit;\n"
+           "quadraticFitCoeffs { stabilisation -1; }"),
+     [MP, "stabilisation", "quadraticFitCoeffs", "non-negative"]),
+    ("quadraticFit_clampedEdges_unknown",
+     props("bending quadraticFit;\n"
+           "quadraticFitCoeffs { clampedEdges pinned; }"),
+     [MP, "clampedEdges pinned", "quadraticFitCoeffs"]),
     ("clamped_patch_missing",
      props("clampedPatches (edges);", "clampedPatches (edgez);"),
      [MP, "clampedPatches", "edgez"]),
