@@ -374,6 +374,50 @@ def test_unbounded_run_stops(tmp_path, foam_env):
         assert not (case / "0" / "polyMesh").exists()
 
 
+def test_unbounded_parallel_run_keeps_every_rank(tmp_path, foam_env):
+    """A decomposed run that stops unbounded writes the last good time
+    whole on every rank: the first rank at FatalError aborts the others,
+    so the stop waits until all have written (the fine hat flow's
+    processor0 was cut off in the middle of p, issue 16).  The ranks are
+    unbalanced (1:30 of 35,840 cells) to favour that race; at this size
+    it did not cut a rank off without the wait either (measured with 35,840
+    and 143,360 cells, compressed), so this checks the whole result, the
+    fine case showed the race."""
+    case = prepare(tmp_path, foam_env, mesh=(960, 1280, 16))
+    props = case / "constant" / "squeezeFlowProperties"
+    props.write_text(props.read_text() + "\nUmax 1e-3;\n")
+    nCells = (960 + 1280)*16
+    n0 = nCells//31
+    (case / "constant" / "cellDecomposition").write_text(
+        "FoamFile { version 2.0; format ascii; class labelList;"
+        " object cellDecomposition; }\n%d\n(\n%s\n)\n"
+        % (nCells, "\n".join(["0"]*n0 + ["1"]*(nCells - n0))))
+    (case / "system" / "decomposeParDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary;"
+        " object decomposeParDict; }\n"
+        "numberOfSubdomains 2;\nmethod manual;\n"
+        "coeffs { dataFile \"cellDecomposition\"; }\n")
+    run_app(foam_env, ["decomposePar"], case)
+    proc = run_app(foam_env, ["mpirun", "-np", "2", "squeezeFlowFoam",
+                              "-parallel"], case, check=False)
+    log = proc.stdout
+    assert proc.returncode != 0, log[-3000:]
+    assert "Field U went unbounded" in log, log[-3000:]
+    m = re.search(r'The last good time (\S+) s has been written to "?([^"\n]+)',
+                  log)
+    assert m, log[-2000:]
+    name = pathlib.Path(m.group(2).strip()).name
+    for rank in (0, 1):
+        kept = case / ("processor%d" % rank) / name
+        for field in ("U", "p", "alpha.melt"):
+            assert (kept / field).exists(), (kept, field)
+            # the whole field: its closing line is there
+            assert "// ****" in (kept / field).read_text()[-200:], \
+                (kept, field)
+        state = (kept / "uniform" / "squeezeFlowState").read_text()
+        assert "writeComplete" in state, kept
+
+
 # Slow tier: refinement and parallel
 
 @pytest.mark.slow

@@ -91,6 +91,12 @@
         const fileName lastGoodDir(formFlow::keptNames::writeLastGood(runTime));
         #include "writeSolverState.H"
 
+        // Every rank stops here (the bounds are global), but the first to
+        // reach FatalError aborts the others: wait until all have written
+        // the last good time (the fine hat flow's processor0 was cut off in
+        // the middle of p, without alpha.melt and T)
+        returnReduce(true, andOp<bool>());
+
         FatalErrorInFunction
             << "Field " << failedField << " went unbounded at t = "
             << tFailed << " s (" << reason.c_str() << "; alpha.melt in ["
