@@ -265,6 +265,23 @@ def test_no_flow_names_the_melt_cell(foam_env, pristine, tmp_path):
     assert "cell %d at" % melt in msg, msg
 
 
+def test_alpha_within_the_solver_bound_starts(foam_env, pristine, tmp_path):
+    """A time the solver wrote may hold alpha.melt a little outside [0, 1]
+    (the fine hat flow wrote 1.000001073 at a vent cell): within the
+    running solver's bound alphaTolerance (default 0.01) the case starts
+    and runs its step, so a stopped run's last good time can be restarted
+    from; beyond it (alpha_above_1: 1.5) the start is refused."""
+    case = tmp_path / "case"
+    shutil.copytree(pristine, case)
+    alpha = alpha_cells(case)
+    alpha[alpha.index("1")] = "1.000001073"
+    set_internal(case, "alpha.melt", alpha)
+    proc = run_app(foam_env, ["squeezeFlowFoam"], case, log=LOG,
+                   check=False, timeout=120)
+    assert proc.returncode == 0, proc.stdout[-3000:]
+    assert "step 1" in proc.stdout
+
+
 def test_temperature_check_can_be_switched_off(foam_env, pristine,
                                                tmp_path):
     """Tools at 250 K are not kelvin-plausible; with

@@ -14,8 +14,10 @@
         )
     );
 
-    // Tolerance of alpha.melt outside [0, 1] [-]
-    const scalar alphaTol = 1e-6;
+    // Tolerance of alpha.melt outside [0, 1] [-]: the running solver's
+    // own bound (alphaTolerance), so that every time it writes, the last
+    // good time of a stopped run included, can be restarted from
+    const scalar alphaTol = alphaTolerance;
 
     checkField
     (
@@ -37,7 +39,9 @@
         {
             return !std::isfinite(v) || v < -alphaTol || v > 1 + alphaTol;
         },
-        "alpha.melt must be in [0, 1] (tolerance 1e-6)"
+        "alpha.melt must be in [0, 1] (tolerance alphaTolerance = "
+      + Foam::name(alphaTol) + " of " + squeezeFlowProperties.objectPath()
+      + ")"
     );
     if (gMax(alpha1.primitiveField()) <= alphaTol)
     {
