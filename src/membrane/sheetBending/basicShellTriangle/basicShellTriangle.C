@@ -101,27 +101,9 @@ Foam::sheetBendings::basicShellTriangle::basicShellTriangle
     const membraneSheet& sheet
 )
 :
-    sheetBending(dict, sheet),
-    clampedRotation_(true)
+    faceBending(dict, sheet),
+    clampedRotation_(!simplySupported(dict, typeName))
 {
-    const dictionary coeffs(dict.subOrEmptyDict(typeName + "Coeffs"));
-    const word clampedEdges
-    (
-        coeffs.getOrDefault<word>("clampedEdges", "clamped")
-    );
-    if (clampedEdges == "simplySupported")
-    {
-        clampedRotation_ = false;
-    }
-    else if (clampedEdges != "clamped")
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry clampedEdges " << clampedEdges << " of "
-            << typeName << "Coeffs in " << dict.name()
-            << ": clamped or simplySupported expected"
-            << exit(FatalIOError);
-    }
-
     const List<FixedList<label, 3>>& tris = triPoints();
     const List<FixedList<vector2D, 3>>& G = triGrad();
     const pointField& X = X0();
@@ -298,8 +280,10 @@ Foam::sheetBendings::basicShellTriangle::basicShellTriangle
     tI_.setSize(nTri, 0);
     tM_.setSize(nTri, Zero);
 
+    const dictionary coeffs(dict.subOrEmptyDict(typeName + "Coeffs"));
     Info<< "    " << typeName << "Coeffs { clampedEdges "
-        << clampedEdges << (coeffs.found("clampedEdges") ? "" : " (default)")
+        << (clampedRotation_ ? "clamped" : "simplySupported")
+        << (coeffs.found("clampedEdges") ? "" : " (default)")
         << "; }" << nl
         << "    bending hinges: " << hTri_.size() - nGhost << " interior, "
         << nGhost << " clamped edges (ghost), " << nFree
@@ -451,86 +435,6 @@ void Foam::sheetBendings::basicShellTriangle::faceForces
             fe[hl[3]] += Mh*g[3];
         }
     }
-}
-
-
-void Foam::sheetBendings::basicShellTriangle::addForces
-(
-    const pointField& x,
-    const vectorField& v,
-    vectorField& fInt,
-    scalar& W,
-    scalar& P
-) const
-{
-    List<vector> fe;
-    forAll(fNodes_, f)
-    {
-        faceForces(f, x, v, fe, W, P);
-        const labelList& nodes = fNodes_[f];
-        forAll(nodes, a)
-        {
-            fInt[nodes[a]] += fe[a];
-        }
-    }
-}
-
-
-Foam::List<Foam::symmTensor2D>
-Foam::sheetBendings::basicShellTriangle::faceCurvature
-(
-    const pointField& x
-) const
-{
-    vectorField f(x.size(), Zero);
-    scalar W = 0, P = 0;
-    addForces(x, vectorField(x.size(), Zero), f, W, P);
-    return fKappa_;
-}
-
-
-void Foam::sheetBendings::basicShellTriangle::tangents
-(
-    const pointField& x,
-    const vectorField& v,
-    const scalar dvdx,
-    const tangentFunction& Kt
-) const
-{
-    scalar W = 0, P = 0;
-    differenceTangents
-    (
-        fNodes_,
-        sqrt(fA_),
-        [&](const label f, const pointField& xw, const vectorField& vw,
-            List<vector>& fe)
-        {
-            faceForces(f, xw, vw, fe, W, P);
-        },
-        x, v, dvdx, Kt
-    );
-}
-
-
-void Foam::sheetBendings::basicShellTriangle::setLayers
-(
-    const scalarField& T,
-    const scalarField& X,
-    const label N
-)
-{
-    layerWeights(T, X, N);
-}
-
-
-Foam::scalar Foam::sheetBendings::basicShellTriangle::deltaT
-(
-    const label t,
-    const scalar L,
-    const scalar c
-) const
-{
-    return beamDeltaT(t, L, c);
 }
 
 

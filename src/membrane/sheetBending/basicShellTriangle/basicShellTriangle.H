@@ -108,7 +108,7 @@ SourceFiles
 #ifndef sheetBendings_basicShellTriangle_H
 #define sheetBendings_basicShellTriangle_H
 
-#include "sheetBending.H"
+#include "faceBending.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -123,7 +123,7 @@ namespace sheetBendings
 
 class basicShellTriangle
 :
-    public sheetBending
+    public faceBending
 {
     // Private Data
 
@@ -152,14 +152,13 @@ class basicShellTriangle
             mutable scalarField ThetaDot_;
             mutable scalarField M_;
 
-        // Faces: weighted reference area, the bending element of each
-        // (its triangles, their hinges, its nodes: those of the hinges,
-        // and every hinge's nodes as local labels of its face's element)
+        // Faces (their weighted reference area fA_ and nodes fNodes_:
+        // faceBending): the bending element of each (its triangles, their
+        // hinges, its nodes: those of the hinges, and every hinge's nodes
+        // as local labels of its face's element)
 
-            scalarField fA_;
             labelListList fTris_;
             labelListList fHinges_;
-            labelListList fNodes_;
             List<FixedList<label, 4>> hLocal_;
 
             //- Faces on a clamped edge: their triangles' own curvature
@@ -177,10 +176,6 @@ class basicShellTriangle
             mutable scalarField tI_;
             mutable List<symmTensor2D> tM_;
 
-        //- Work space: the curvature of every face (the area-weighted
-        //  mean of its triangles')
-            mutable List<symmTensor2D> fKappa_;
-
 
 
     // Private Member Functions
@@ -195,10 +190,11 @@ class basicShellTriangle
             FixedList<vector, 4>& g
         ) const;
 
-        //- The bending element of face f: the forces fe on the nodes
-        //  fNodes_[f] at positions x and velocities v; adds its strain
-        //  energy to W and its viscous power to P
-        void faceForces
+        //- The bending element of face f (faceBending): the forces fe on
+        //  the nodes fNodes_[f] at positions x and velocities v; adds its
+        //  strain energy to W and its viscous power to P, sets fKappa_[f]
+        //  (the area-weighted mean of its triangles' curvatures)
+        virtual void faceForces
         (
             const label f,
             const pointField& x,
@@ -227,55 +223,6 @@ public:
 
     //- Destructor
     virtual ~basicShellTriangle() = default;
-
-
-    // Member Functions
-
-        virtual bool active() const
-        {
-            return true;
-        }
-
-        virtual void addForces
-        (
-            const pointField& x,
-            const vectorField& v,
-            vectorField& fInt,
-            scalar& W,
-            scalar& P
-        ) const;
-
-        //- Central differences of the element forces of every face over
-        //  its nodes' coordinates (the velocities moved with dvdx), step
-        //  1e-6 of the face's size: the O(eps^2) tangent of the membrane
-        //  triangles (membraneSheet::triangleTangents)
-        virtual void tangents
-        (
-            const pointField& x,
-            const vectorField& v,
-            const scalar dvdx,
-            const tangentFunction& Kt
-        ) const;
-
-        //- The face curvatures of addForces at x (no velocity)
-        virtual List<symmTensor2D> faceCurvature(const pointField& x) const;
-
-        //- The layers weight the moments: sum_k w_k M(T_k, X_k)/M(T, X),
-        //  w_k = int z^2 dz of layer k over h^3/12, M the law's wave
-        //  modulus (elastic) and rest viscosity (viscous)
-        virtual void setLayers
-        (
-            const scalarField& T,
-            const scalarField& X,
-            const label nLayers
-        );
-
-        virtual scalar deltaT
-        (
-            const label ti,
-            const scalar L,
-            const scalar c
-        ) const;
 };
 
 

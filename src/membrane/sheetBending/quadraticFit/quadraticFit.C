@@ -176,8 +176,8 @@ Foam::sheetBendings::quadraticFit::quadraticFit
     const membraneSheet& sheet
 )
 :
-    sheetBending(dict, sheet),
-    simplySupported_(false),
+    faceBending(dict, sheet),
+    simplySupported_(simplySupported(dict, typeName)),
     stabilisation_(1)
 {
     const dictionary coeffs(dict.subOrEmptyDict(typeName + "Coeffs"));
@@ -188,22 +188,6 @@ Foam::sheetBendings::quadraticFit::quadraticFit
             << "Entry stabilisation " << stabilisation_ << " of "
             << typeName << "Coeffs in " << dict.name()
             << ": a non-negative number expected" << exit(FatalIOError);
-    }
-    const word clampedEdges
-    (
-        coeffs.getOrDefault<word>("clampedEdges", "clamped")
-    );
-    if (clampedEdges == "simplySupported")
-    {
-        simplySupported_ = true;
-    }
-    else if (clampedEdges != "clamped")
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry clampedEdges " << clampedEdges << " of "
-            << typeName << "Coeffs in " << dict.name()
-            << ": clamped or simplySupported expected"
-            << exit(FatalIOError);
     }
 
     const List<FixedList<label, 3>>& tris = triPoints();
@@ -385,7 +369,8 @@ Foam::sheetBendings::quadraticFit::quadraticFit
     }
 
     Info<< "    " << typeName << "Coeffs { clampedEdges "
-        << clampedEdges << (coeffs.found("clampedEdges") ? "" : " (default)")
+        << (simplySupported_ ? "simplySupported" : "clamped")
+        << (coeffs.found("clampedEdges") ? "" : " (default)")
         << "; stabilisation " << stabilisation_
         << (coeffs.found("stabilisation") ? "" : " (default)")
         << "; }" << nl
@@ -565,61 +550,6 @@ void Foam::sheetBendings::quadraticFit::faceForces
             fe[tLocal_[t][i]] += d ^ q;
         }
     }
-}
-
-
-void Foam::sheetBendings::quadraticFit::addForces
-(
-    const pointField& x,
-    const vectorField& v,
-    vectorField& fInt,
-    scalar& W,
-    scalar& P
-) const
-{
-    List<vector> fe;
-    forAll(fNodes_, f)
-    {
-        faceForces(f, x, v, fe, W, P);
-        const labelList& nodes = fNodes_[f];
-        forAll(nodes, a)
-        {
-            fInt[nodes[a]] += fe[a];
-        }
-    }
-}
-
-
-Foam::List<Foam::symmTensor2D>
-Foam::sheetBendings::quadraticFit::faceCurvature(const pointField& x) const
-{
-    vectorField f(x.size(), Zero);
-    scalar W = 0, P = 0;
-    addForces(x, vectorField(x.size(), Zero), f, W, P);
-    return fKappa_;
-}
-
-
-void Foam::sheetBendings::quadraticFit::tangents
-(
-    const pointField& x,
-    const vectorField& v,
-    const scalar dvdx,
-    const tangentFunction& Kt
-) const
-{
-    scalar W = 0, P = 0;
-    differenceTangents
-    (
-        fNodes_,
-        sqrt(fA_),
-        [&](const label f, const pointField& xw, const vectorField& vw,
-            List<vector>& fe)
-        {
-            faceForces(f, xw, vw, fe, W, P);
-        },
-        x, v, dvdx, Kt
-    );
 }
 
 

@@ -103,7 +103,7 @@ SourceFiles
 #ifndef sheetBendings_quadraticFit_H
 #define sheetBendings_quadraticFit_H
 
-#include "sheetBending.H"
+#include "faceBending.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -118,7 +118,7 @@ namespace sheetBendings
 
 class quadraticFit
 :
-    public sheetBending
+    public faceBending
 {
     // Private Data
 
@@ -129,14 +129,8 @@ class quadraticFit
         //  (the hourglass modes, e.g. the zig-zag of a row of faces)
         scalar stabilisation_;
 
-        //- Weighted reference area of every face
-        scalarField fA_;
-
         //- The triangles of every face
         labelListList fTris_;
-
-        //- The nodes of every face's patch (its own first)
-        labelListList fNodes_;
 
         //- The nodes of every triangle as local labels of its face's patch
         List<FixedList<label, 3>> tLocal_;
@@ -162,9 +156,6 @@ class quadraticFit
         //- Reference curvature of every face
         List<symmTensor2D> fKappa0_;
 
-        //- Work space: the curvature of every face
-        mutable List<symmTensor2D> fKappa_;
-
 
     // Private Member Functions
 
@@ -184,10 +175,11 @@ class quadraticFit
         //  reference positions Xt
         void fit(const label f, const List<point>& Xt);
 
-        //- The bending element of face f: the forces fe on the nodes
-        //  fNodes_[f] at positions x and velocities v; adds its strain
-        //  energy to W and its viscous power to P
-        void faceForces
+        //- The bending element of face f (faceBending): the forces fe on
+        //  the nodes fNodes_[f] (the face's patch, its own first) at
+        //  positions x and velocities v; adds its strain energy to W and
+        //  its viscous power to P
+        virtual void faceForces
         (
             const label f,
             const pointField& x,
@@ -212,53 +204,6 @@ public:
 
     //- Destructor
     virtual ~quadraticFit() = default;
-
-
-    // Member Functions
-
-        virtual bool active() const
-        {
-            return true;
-        }
-
-        virtual void addForces
-        (
-            const pointField& x,
-            const vectorField& v,
-            vectorField& fInt,
-            scalar& W,
-            scalar& P
-        ) const;
-
-        virtual void tangents
-        (
-            const pointField& x,
-            const vectorField& v,
-            const scalar dvdx,
-            const tangentFunction& Kt
-        ) const;
-
-        virtual List<symmTensor2D> faceCurvature(const pointField& x) const;
-
-        virtual void setLayers
-        (
-            const scalarField& T,
-            const scalarField& X,
-            const label nLayers
-        )
-        {
-            layerWeights(T, X, nLayers);
-        }
-
-        virtual scalar deltaT
-        (
-            const label ti,
-            const scalar L,
-            const scalar c
-        ) const
-        {
-            return beamDeltaT(ti, L, c);
-        }
 };
 
 
