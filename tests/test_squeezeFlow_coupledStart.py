@@ -83,10 +83,10 @@ def test_end_of_the_outer_iterations(tmp_path, foam_env):
       fewer in all (measured 8 10 13 8 8).  About 15 s."""
     old = run(foam_env, case_of(tmp_path, foam_env, "old", {}))
     last = run(foam_env, case_of(tmp_path, foam_env, "noFinal",
-                                 {"extraFinalIteration": "no"}))
+                                 {"extraFinalIteration": False}))
     estimate = run(foam_env, case_of(
         tmp_path, foam_env, "estimate",
-        {"extraFinalIteration": "no", "convergenceMeasure": "errorEstimate"}))
+        {"extraFinalIteration": False, "convergenceMeasure": "errorEstimate"}))
 
     assert "extraFinalIteration yes" in old[0]
     assert "outer iterations: previous" in old[0]
@@ -117,7 +117,7 @@ def test_extrapolated_start(tmp_path, foam_env):
         f = FoamFile(case / "system" / "fvSolution")
         f[("PIMPLE", "coupling")] = "coupled"
         f[("PIMPLE", "nOuterCorrectors")] = 20
-        f[("PIMPLE", "extraFinalIteration")] = "no"
+        f[("PIMPLE", "extraFinalIteration")] = False
         f[("PIMPLE", "initialGuess")] = guess
         for key in ("p", "pFinal"):
             f[("relaxationFactors", "fields", key)] = 1
