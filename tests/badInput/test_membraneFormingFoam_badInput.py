@@ -207,6 +207,10 @@ CASES = [
      props("bending quadraticFit;\n"
            "quadraticFitCoeffs { clampedEdges pinned; }"),
      [MP, "clampedEdges pinned", "quadraticFitCoeffs"]),
+    ("quadraticFit_moving_clamps",
+     props("bending quadraticFit;\n"
+           "clampedStretch table ((0 1) (0.05 1.2));"),
+     [MP, "clampedStretch", "quadraticFit", "reference positions"]),
     ("clamped_patch_missing",
      props("clampedPatches (edges);", "clampedPatches (edgez);"),
      [MP, "clampedPatches", "edgez"]),

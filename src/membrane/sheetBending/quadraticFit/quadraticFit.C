@@ -180,6 +180,18 @@ Foam::sheetBendings::quadraticFit::quadraticFit
     simplySupported_(simplySupported(dict, typeName)),
     stabilisation_(1)
 {
+    // The ghosts of the clamped edges are mirrored about the edges'
+    // reference planes: clamps that move would leave them behind
+    if (dict.found("clampedStretch"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry clampedStretch of " << dict.name() << " moves the"
+            << " clamped nodes; bending " << typeName << " mirrors its"
+            << " clamped-edge ghosts about the edges' reference positions"
+            << " (use bending basicShellTriangle, or no clampedStretch)"
+            << exit(FatalIOError);
+    }
+
     const dictionary coeffs(dict.subOrEmptyDict(typeName + "Coeffs"));
     stabilisation_ = coeffs.getOrDefault<scalar>("stabilisation", 1);
     if (!(stabilisation_ >= 0))

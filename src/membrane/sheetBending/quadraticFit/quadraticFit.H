@@ -51,7 +51,8 @@ Description
     n and the variation of the normal).
 
     Edges: a boundary edge of two clamped nodes (clamped nodes stay at
-    their reference positions) has ghost nodes, the face's own nodes off
+    their reference positions: clampedStretch stops with a FatalIOError)
+    has ghost nodes, the face's own nodes off
     the edge mirrored across it: clampedEdges clamped (default) mirrors
     them about the plane of the edge and the reference normal (the same
     deflection: zero slope across the edge), clampedEdges simplySupported
